@@ -1,0 +1,7 @@
+# The `flisp` command: one program, one file per subcommand.
+file(GLOB flisp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flisp/*.cc)
+add_executable(flisp ${flisp_sources})
+target_include_directories(flisp PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(flisp PRIVATE ${FLISP_WARNINGS})
+target_link_libraries(flisp PRIVATE flisp_runtime flisp_introspection flisp_supervisor)
+flisp_link_components(flisp)

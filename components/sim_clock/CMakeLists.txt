@@ -1,0 +1,1 @@
+flisp_component(flisp_sim_clock SOURCES sim_clock.cc lockstep_barrier.cc)

@@ -1,0 +1,36 @@
+#include "components/sim_clock/lockstep_barrier.h"
+
+namespace flisp::sim_clock {
+
+LockstepBarrier::LockstepBarrier(std::vector<std::string> processes) {
+  for (auto& process : processes) acks_[process] = Ack{};
+}
+
+void LockstepBarrier::acknowledge(const std::string& process, uint64_t step, uint64_t samples_sent,
+                                  uint64_t samples_received) {
+  auto it = acks_.find(process);
+  if (it == acks_.end() || step < it->second.step) return;
+  it->second = Ack{step, samples_sent, samples_received};
+}
+
+bool LockstepBarrier::complete(uint64_t step) const {
+  return missing(step).empty() && in_flight() == 0;
+}
+
+std::vector<std::string> LockstepBarrier::missing(uint64_t step) const {
+  std::vector<std::string> result;
+  for (const auto& [process, ack] : acks_) {
+    if (ack.step < step) result.push_back(process);
+  }
+  return result;
+}
+
+int64_t LockstepBarrier::in_flight() const {
+  int64_t balance = 0;
+  for (const auto& [process, ack] : acks_) {
+    balance += static_cast<int64_t>(ack.sent) - static_cast<int64_t>(ack.received);
+  }
+  return balance;
+}
+
+}  // namespace flisp::sim_clock

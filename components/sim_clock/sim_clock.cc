@@ -1,0 +1,129 @@
+// core/sim_clock: the source of simulated time. Publishes flisp::msg::ClockTick
+// every step_s of simulated time, paced at real_time_factor (0: as fast as
+// the barrier allows). In lock-step mode it waits, before each next tick,
+// until every listed process has finished the current step.
+//
+// Ports: output "clock" (remap it to the deployment's clock topic, default
+// flisp/clock), input "clock_ack" (remap to flisp/clock_ack).
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "components/sim_clock/lockstep_barrier.h"
+#include "core/component.h"
+#include "core/component_registry.h"
+#include "flisp/msg/clock.h"
+
+namespace flisp::sim_clock {
+
+struct SimClockParams {
+  double step_s = 0.01;
+  double real_time_factor = 1.0;
+  double start_time_s = 0.0;
+  double duration_s = 0.0;
+  std::vector<std::string> lockstep_processes;
+  double ack_timeout_s = 5.0;
+
+  void declare(core::ParameterDeclaration& d) {
+    d.field("step_s", step_s, "simulated time per tick [s]").range(1e-6, 10.0);
+    d.field("real_time_factor", real_time_factor,
+            "simulated seconds per wall-clock second; 0 runs as fast as possible")
+        .range(0.0, 1000.0);
+    d.field("start_time_s", start_time_s, "simulated time of the first tick [s]").range(0.0, 1e9);
+    d.field("duration_s", duration_s, "stop ticking after this much simulated time; 0 = never")
+        .range(0.0, 1e9);
+    d.field("lockstep_processes", lockstep_processes,
+            "processes whose ClockAck each step waits for (lock-step mode); empty = free running");
+    d.field("ack_timeout_s", ack_timeout_s,
+            "wall-clock wait for acknowledgements before a step is forced, with a warning [s]")
+        .range(0.01, 3600.0);
+  }
+};
+
+class SimClock : public core::Component {
+ public:
+  explicit SimClock(core::ComponentContext& context)
+      : Component(context),
+        params_(declare_parameters<SimClockParams>()),
+        barrier_(params_.lockstep_processes) {
+    clock_out_ = declare_output<msg::ClockTick>("clock");
+    declare_input<msg::ClockAck>(
+        "clock_ack",
+        [this](const core::MessagePtr<msg::ClockAck>& ack) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          barrier_.acknowledge(ack->process(), ack->step(), ack->samples_sent(),
+                               ack->samples_received());
+          acked_.notify_all();
+        },
+        core::QoS{core::Reliability::kReliable, core::Durability::kVolatile, 256,
+                  core::WhenBusy::kQueue});
+  }
+
+  void start() override {
+    running_ = true;
+    thread_ = std::thread([this] { tick_loop(); });
+  }
+
+  void stop() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      running_ = false;
+    }
+    acked_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  void tick_loop() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const core::TimeNs step_ns = core::seconds_to_ns(params_.step_s);
+    const core::TimeNs start_ns = core::seconds_to_ns(params_.start_time_s);
+    for (uint64_t step = 1;; ++step) {
+      const core::TimeNs elapsed_ns = static_cast<core::TimeNs>(step - 1) * step_ns;
+      if (params_.duration_s > 0.0 && elapsed_ns > core::seconds_to_ns(params_.duration_s)) break;
+      if (params_.real_time_factor > 0.0) {
+        std::unique_lock<std::mutex> lock(mutex_);
+        const auto due = wall_start + std::chrono::nanoseconds(static_cast<int64_t>(
+                                          static_cast<double>(elapsed_ns) / params_.real_time_factor));
+        if (acked_.wait_until(lock, due, [this] { return !running_; })) return;
+      }
+      msg::ClockTick tick;
+      tick.now(core::to_msg_time(start_ns + elapsed_ns));
+      tick.step(step);
+      clock_out_.publish(tick);
+      if (!params_.lockstep_processes.empty() && !wait_for_barrier(step)) return;
+    }
+    log().info("simulated duration reached; no more ticks");
+  }
+
+  // False when stopping.
+  bool wait_for_barrier(uint64_t step) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const bool done = acked_.wait_for(
+        lock, std::chrono::duration<double>(params_.ack_timeout_s),
+        [&] { return !running_ || barrier_.complete(step); });
+    if (!running_) return false;
+    if (!done) {
+      std::string missing;
+      for (const auto& p : barrier_.missing(step)) missing += " " + p;
+      log().warn(core::cat("step ", step, " forced after ", params_.ack_timeout_s,
+                           " s: not acknowledged by", missing.empty() ? " (none)" : missing,
+                           "; samples in flight: ", barrier_.in_flight()));
+    }
+    return true;
+  }
+
+  SimClockParams params_;
+  LockstepBarrier barrier_;
+  core::Output<msg::ClockTick> clock_out_;
+  std::mutex mutex_;
+  std::condition_variable acked_;
+  bool running_ = false;
+  std::thread thread_;
+};
+
+}  // namespace flisp::sim_clock
+
+FLISP_REGISTER_COMPONENT("core/sim_clock", flisp::sim_clock::SimClock,
+                         "publishes simulated time; in lock-step mode waits for every process")

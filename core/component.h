@@ -1,0 +1,145 @@
+// The component: a class with typed inputs, outputs, parameters and timers,
+// declared in one place (its constructor), loaded by name from a deployment.
+//
+//   class CloudCounter : public flisp::core::Component {
+//    public:
+//     explicit CloudCounter(flisp::core::ComponentContext& context)
+//         : Component(context), params_(declare_parameters<Params>()) {
+//       count_out_ = declare_output<flisp::msg::Log>("count");
+//       declare_input<flisp::msg::PointCloud>(
+//           "cloud", [this](const MessagePtr<flisp::msg::PointCloud>& cloud) { ... });
+//       declare_timer("report", params_.report_period_s, [this] { ... });
+//     }
+//   };
+//   FLISP_REGISTER_COMPONENT("demo/cloud_counter", CloudCounter,
+//                            "counts the points of each cloud")
+//
+// Handlers and timers of one component never run concurrently (each component
+// has its own executor), so a component needs no locks for its own state.
+// Messages are shared, immutable: in one process they are delivered without
+// serialisation or copy; between processes through Fast DDS.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "core/clock.h"
+#include "core/logger.h"
+#include "core/parameters.h"
+#include "core/qos.h"
+#include "core/type_info.h"
+
+namespace flisp::core {
+
+template <class T>
+using MessagePtr = std::shared_ptr<const T>;
+
+using ErasedMessage = std::shared_ptr<const void>;
+using ErasedHandler = std::function<void(const ErasedMessage&)>;
+
+/// The runtime's side of an output port.
+class OutputPortBackend {
+ public:
+  virtual ~OutputPortBackend() = default;
+  virtual void publish(const ErasedMessage& message) = 0;
+};
+
+/// What a component is given by whoever loads it (the process runtime, the
+/// `flisp check` dry run, or a test harness).
+class ComponentContext {
+ public:
+  virtual ~ComponentContext() = default;
+  virtual const std::string& instance_name() const = 0;
+  virtual const std::string& type_name() const = 0;
+  /// This instance's parameters from the deployment (null: defaults only).
+  virtual const ParameterTree* parameters() const = 0;
+  virtual Logger& logger() = 0;
+  virtual const Clock& clock() const = 0;
+
+  /// Declarations; each throws ConfigError on a duplicate port or timer name.
+  virtual OutputPortBackend& add_output(const std::string& port, const TypeInfo& type,
+                                        const QoS& qos) = 0;
+  virtual void add_input(const std::string& port, const TypeInfo& type, const QoS& qos,
+                         ErasedHandler handler) = 0;
+  virtual void add_timer(const std::string& name, double period_s,
+                         std::function<void()> handler) = 0;
+};
+
+namespace detail {
+template <class T, class = void>
+struct has_header : std::false_type {};
+template <class T>
+struct has_header<T, std::void_t<decltype(std::declval<T&>().header().seq())>> : std::true_type {};
+}  // namespace detail
+
+/// A typed output port. Messages with a header get header.seq numbered per
+/// port (0, 1, 2, ...) so readers can count gaps.
+template <class T>
+class Output {
+ public:
+  Output() = default;
+  void publish(T message) {
+    if constexpr (detail::has_header<T>::value) message.header().seq(next_seq_++);
+    backend_->publish(std::make_shared<const T>(std::move(message)));
+  }
+  bool bound() const { return backend_ != nullptr; }
+
+ private:
+  friend class Component;
+  explicit Output(OutputPortBackend* backend) : backend_(backend) {}
+  OutputPortBackend* backend_ = nullptr;
+  uint32_t next_seq_ = 0;
+};
+
+class Component {
+ public:
+  explicit Component(ComponentContext& context) : context_(context) {}
+  virtual ~Component() = default;
+  Component(const Component&) = delete;
+  Component& operator=(const Component&) = delete;
+
+  /// Lifecycle, after every component of the process is constructed (configured):
+  /// start() before the first message or timer, stop() after the last.
+  virtual void start() {}
+  virtual void stop() {}
+
+  const std::string& name() const { return context_.instance_name(); }
+
+ protected:
+  template <class P>
+  P declare_parameters() {
+    return read_parameters<P>(context_.parameters(),
+                              "component '" + name() + "' (" + context_.type_name() + ")");
+  }
+
+  template <class T>
+  Output<T> declare_output(const std::string& port, const QoS& qos = {}) {
+    return Output<T>(&context_.add_output(port, type_info<T>(), qos));
+  }
+
+  template <class T>
+  void declare_input(const std::string& port, std::function<void(const MessagePtr<T>&)> handler,
+                     const QoS& qos = {}) {
+    context_.add_input(port, type_info<T>(), qos,
+                       [handler = std::move(handler)](const ErasedMessage& message) {
+                         handler(std::static_pointer_cast<const T>(message));
+                       });
+  }
+
+  void declare_timer(const std::string& name, double period_s, std::function<void()> handler) {
+    context_.add_timer(name, period_s, std::move(handler));
+  }
+
+  Logger& log() { return context_.logger(); }
+  const Clock& clock() const { return context_.clock(); }
+  ComponentContext& context() { return context_; }
+
+ private:
+  ComponentContext& context_;
+};
+
+}  // namespace flisp::core

@@ -1,0 +1,414 @@
+#include "core/runtime/dds_domain.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/common/Guid.h>
+
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/runtime/dds_settings.h"
+#include "core/runtime/serialized_type.h"
+
+namespace flisp::core::runtime {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastrtps::rtps;
+
+namespace {
+
+std::string to_text(const rtps::GUID_t& guid) {
+  std::ostringstream out;
+  out << guid;
+  return out.str();
+}
+
+std::string to_text(const dds::GenericDataQosPolicy& data) {
+  return std::string(data.dataVec().begin(), data.dataVec().end());
+}
+
+// Matched remote endpoints of one writer or reader, kept by its listener.
+class MatchSet {
+ public:
+  MatchSet(const rtps::GUID_t& own_guid) : own_guid_(own_guid) {}
+  void update(const dds::InstanceHandle_t& handle, int change) {
+    const rtps::GUID_t guid = rtps::iHandle2GUID(handle);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (change > 0) {
+      matched_.insert(guid);
+    } else if (change < 0) {
+      matched_.erase(guid);
+    }
+  }
+  std::vector<RemoteEndpoint> endpoints() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<RemoteEndpoint> result;
+    for (const auto& guid : matched_) {
+      result.push_back(RemoteEndpoint{to_text(guid), guid.is_on_same_host_as(own_guid_), ""});
+    }
+    return result;
+  }
+  bool empty() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return matched_.empty();
+  }
+
+ private:
+  rtps::GUID_t own_guid_;
+  mutable std::mutex mutex_;
+  std::set<rtps::GUID_t> matched_;
+};
+
+class WriterListener : public dds::DataWriterListener {
+ public:
+  explicit WriterListener(MatchSet& matches) : matches_(matches) {}
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) override {
+    matches_.update(info.last_subscription_handle, info.current_count_change);
+  }
+
+ private:
+  MatchSet& matches_;
+};
+
+class ReaderListener : public dds::DataReaderListener {
+ public:
+  ReaderListener(MatchSet& matches, std::function<void(dds::DataReader*)> on_data)
+      : matches_(matches), on_data_(std::move(on_data)) {}
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) override {
+    matches_.update(info.last_publication_handle, info.current_count_change);
+  }
+  void on_data_available(dds::DataReader* reader) override { on_data_(reader); }
+
+ private:
+  MatchSet& matches_;
+  std::function<void(dds::DataReader*)> on_data_;
+};
+
+}  // namespace
+
+struct DdsDomain::Impl : public dds::DomainParticipantListener {
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+
+  // Topics are shared by the writers and readers of one process.
+  struct TopicEntry {
+    dds::Topic* topic = nullptr;
+    int users = 0;
+  };
+  std::mutex topics_mutex;
+  std::map<std::string, TopicEntry> topics;
+  std::map<std::string, dds::TypeSupport> types;
+
+  mutable std::mutex discovery_mutex;
+  std::map<rtps::GUID_t, DiscoveredEndpoint> endpoints;
+  std::map<rtps::GuidPrefix_t, std::pair<std::string, std::string>> participants;  // name, info
+  std::set<std::string> used_topics;  // topics we read or write, for the hash check
+  std::map<std::string, std::string> used_type_names;  // topic -> our DDS type name
+  TypeMismatchHandler on_mismatch;
+
+  dds::Topic* acquire_topic(const std::string& name, const std::string& type_name,
+                            const std::function<dds::TopicDataType*()>& make_type) {
+    std::lock_guard<std::mutex> lock(topics_mutex);
+    if (types.count(type_name) == 0) {
+      dds::TypeSupport support(make_type());
+      if (support.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+        throw std::runtime_error("cannot register DDS type '" + type_name + "'");
+      }
+      types.emplace(type_name, support);
+    }
+    TopicEntry& entry = topics[name];
+    if (entry.topic == nullptr) {
+      entry.topic = participant->create_topic(name, type_name, dds::TOPIC_QOS_DEFAULT);
+      if (entry.topic == nullptr) {
+        topics.erase(name);
+        throw std::runtime_error("cannot create DDS topic '" + name + "' of type '" + type_name +
+                                 "' (another type on the same topic in this process?)");
+      }
+    }
+    ++entry.users;
+    {
+      std::lock_guard<std::mutex> discovery_lock(discovery_mutex);
+      used_type_names[name] = type_name;
+    }
+    return entry.topic;
+  }
+
+  void release_topic(const std::string& name) {
+    std::lock_guard<std::mutex> lock(topics_mutex);
+    auto it = topics.find(name);
+    if (it == topics.end()) return;
+    if (--it->second.users == 0) {
+      participant->delete_topic(it->second.topic);
+      topics.erase(it);
+    }
+  }
+
+  void record_endpoint(const rtps::GUID_t& guid, DiscoveredEndpoint endpoint, bool removed) {
+    std::string mismatch_ours;
+    std::string remote_participant;
+    {
+      std::lock_guard<std::mutex> lock(discovery_mutex);
+      if (removed) {
+        endpoints.erase(guid);
+        return;
+      }
+      auto participant_it = participants.find(guid.guidPrefix);
+      if (participant_it != participants.end()) {
+        endpoint.participant = participant_it->second.first;
+        endpoint.participant_info = participant_it->second.second;
+      }
+      endpoint.same_host = guid.is_on_same_host_as(participant->guid());
+      auto ours = used_type_names.find(endpoint.topic);
+      if (ours != used_type_names.end() && ours->second != endpoint.dds_type_name &&
+          split_dds_type_name(ours->second).idl_name ==
+              split_dds_type_name(endpoint.dds_type_name).idl_name) {
+        mismatch_ours = ours->second;
+        remote_participant = endpoint.participant.empty() ? to_text(guid) : endpoint.participant;
+      }
+      endpoints[guid] = endpoint;
+    }
+    if (!mismatch_ours.empty()) {
+      TypeMismatchHandler handler;
+      {
+        std::lock_guard<std::mutex> lock(discovery_mutex);
+        handler = on_mismatch;
+      }
+      if (handler) handler(endpoint.topic, mismatch_ours, endpoint.dds_type_name, remote_participant);
+    }
+  }
+
+  void on_participant_discovery(dds::DomainParticipant*,
+                                rtps::ParticipantDiscoveryInfo&& info) override {
+    std::lock_guard<std::mutex> lock(discovery_mutex);
+    const auto prefix = info.info.m_guid.guidPrefix;
+    if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
+        info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
+      participants.erase(prefix);
+      for (auto it = endpoints.begin(); it != endpoints.end();) {
+        it = it->first.guidPrefix == prefix ? endpoints.erase(it) : std::next(it);
+      }
+      return;
+    }
+    participants[prefix] = {info.info.m_participantName.to_string(),
+                            to_text(info.info.m_userData)};
+    for (auto& [guid, endpoint] : endpoints) {
+      if (guid.guidPrefix == prefix) {
+        endpoint.participant = participants[prefix].first;
+        endpoint.participant_info = participants[prefix].second;
+      }
+    }
+  }
+
+  void on_publisher_discovery(dds::DomainParticipant*, rtps::WriterDiscoveryInfo&& info) override {
+    const auto& data = info.info;
+    DiscoveredEndpoint endpoint;
+    endpoint.topic = data.topicName().to_string();
+    endpoint.dds_type_name = data.typeName().to_string();
+    endpoint.is_writer = true;
+    endpoint.guid = to_text(data.guid());
+    endpoint.idl_text = to_text(data.m_qos.m_userData);
+    endpoint.reliable = data.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
+    endpoint.transient_local = data.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+    record_endpoint(data.guid(), endpoint,
+                    info.status == rtps::WriterDiscoveryInfo::REMOVED_WRITER);
+  }
+
+  void on_subscriber_discovery(dds::DomainParticipant*, rtps::ReaderDiscoveryInfo&& info) override {
+    const auto& data = info.info;
+    DiscoveredEndpoint endpoint;
+    endpoint.topic = data.topicName().to_string();
+    endpoint.dds_type_name = data.typeName().to_string();
+    endpoint.is_writer = false;
+    endpoint.guid = to_text(data.guid());
+    endpoint.reliable = data.m_qos.m_reliability.kind == dds::RELIABLE_RELIABILITY_QOS;
+    endpoint.transient_local = data.m_qos.m_durability.kind != dds::VOLATILE_DURABILITY_QOS;
+    record_endpoint(data.guid(), endpoint,
+                    info.status == rtps::ReaderDiscoveryInfo::REMOVED_READER);
+  }
+};
+
+namespace {
+
+class Writer : public DdsWriter {
+ public:
+  Writer(DdsDomain::Impl& domain, const std::string& topic_name, dds::Topic* topic,
+         const QoS& qos, const std::vector<uint8_t>& user_data)
+      : domain_(domain),
+        topic_name_(topic_name),
+        matches_(domain.participant->guid()),
+        listener_(matches_) {
+    writer_ = domain.publisher->create_datawriter(topic, writer_qos(qos, user_data), &listener_,
+                                                  dds::StatusMask::publication_matched());
+    if (writer_ == nullptr) {
+      domain.release_topic(topic_name);
+      throw std::runtime_error("cannot create DDS writer on topic '" + topic_name + "'");
+    }
+  }
+  ~Writer() override {
+    domain_.publisher->delete_datawriter(writer_);
+    domain_.release_topic(topic_name_);
+  }
+  void write(const void* message) override { writer_->write(const_cast<void*>(message)); }
+  void write_serialized(const std::vector<uint8_t>& bytes) override {
+    SerializedSample sample{bytes, 0};
+    writer_->write(&sample);
+  }
+  std::vector<RemoteEndpoint> matched_readers() const override { return matches_.endpoints(); }
+  bool has_matched_readers() const override { return !matches_.empty(); }
+
+ private:
+  DdsDomain::Impl& domain_;
+  std::string topic_name_;
+  MatchSet matches_;
+  WriterListener listener_;
+  dds::DataWriter* writer_ = nullptr;
+};
+
+class Reader : public DdsReader {
+ public:
+  Reader(DdsDomain::Impl& domain, const std::string& topic_name, dds::Topic* topic,
+         const QoS& qos, std::function<void*()> create, std::function<void(void*)> destroy,
+         std::function<void(void*, const dds::SampleInfo&)> deliver)
+      : domain_(domain),
+        topic_name_(topic_name),
+        matches_(domain.participant->guid()),
+        listener_(matches_, [this](dds::DataReader* reader) { drain(reader); }),
+        create_(std::move(create)),
+        destroy_(std::move(destroy)),
+        deliver_(std::move(deliver)) {
+    reader_ = domain.subscriber->create_datareader(
+        topic, reader_qos(qos), &listener_,
+        dds::StatusMask::subscription_matched() << dds::StatusMask::data_available());
+    if (reader_ == nullptr) {
+      domain.release_topic(topic_name);
+      throw std::runtime_error("cannot create DDS reader on topic '" + topic_name + "'");
+    }
+  }
+  ~Reader() override {
+    domain_.subscriber->delete_datareader(reader_);
+    domain_.release_topic(topic_name_);
+  }
+  std::vector<RemoteEndpoint> matched_writers() const override { return matches_.endpoints(); }
+
+ private:
+  // Takes every available sample; ownership of each passes to deliver_.
+  void drain(dds::DataReader* reader) {
+    dds::SampleInfo info;
+    void* data = create_();
+    while (reader->take_next_sample(data, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      deliver_(data, info);
+      data = create_();
+    }
+    destroy_(data);
+  }
+
+  DdsDomain::Impl& domain_;
+  std::string topic_name_;
+  MatchSet matches_;
+  ReaderListener listener_;
+  std::function<void*()> create_;
+  std::function<void(void*)> destroy_;
+  std::function<void(void*, const dds::SampleInfo&)> deliver_;
+  dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace
+
+DdsDomain::DdsDomain(uint32_t domain_id, const TransportSpec& transport,
+                     const std::string& participant_name, const std::string& participant_info)
+    : impl_(std::make_unique<Impl>()) {
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  // The listener is attached after the pointer is stored: discovery callbacks use it.
+  impl_->participant = factory->create_participant(
+      domain_id, participant_qos(transport, participant_name, participant_info), nullptr,
+      dds::StatusMask::none());
+  if (impl_->participant == nullptr) {
+    throw std::runtime_error("cannot create DDS participant '" + participant_name +
+                             "' on domain " + std::to_string(domain_id));
+  }
+  impl_->participant->set_listener(impl_.get(), dds::StatusMask::none());
+  impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+}
+
+DdsDomain::~DdsDomain() {
+  impl_->participant->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+std::unique_ptr<DdsWriter> DdsDomain::create_writer(const std::string& topic, const TypeInfo& type,
+                                                    const QoS& qos) {
+  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
+  const std::string idl(type.idl_text);
+  return std::make_unique<Writer>(*impl_, topic, dds_topic, qos,
+                                  std::vector<uint8_t>(idl.begin(), idl.end()));
+}
+
+std::unique_ptr<DdsReader> DdsDomain::create_reader(
+    const std::string& topic, const TypeInfo& type, const QoS& qos,
+    std::function<void(const ErasedMessage&)> on_message) {
+  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
+  auto destroy = type.delete_data;
+  return std::make_unique<Reader>(
+      *impl_, topic, dds_topic, qos, type.create_data, destroy,
+      [destroy, on_message = std::move(on_message)](void* data, const dds::SampleInfo&) {
+        on_message(ErasedMessage(data, destroy));
+      });
+}
+
+std::unique_ptr<DdsWriter> DdsDomain::create_serialized_writer(const std::string& topic,
+                                                               const std::string& dds_type_name,
+                                                               const std::string& idl_text,
+                                                               const QoS& qos) {
+  dds::Topic* dds_topic = impl_->acquire_topic(
+      topic, dds_type_name, [&] { return new SerializedTopicDataType(dds_type_name); });
+  return std::make_unique<Writer>(*impl_, topic, dds_topic, qos,
+                                  std::vector<uint8_t>(idl_text.begin(), idl_text.end()));
+}
+
+std::unique_ptr<DdsReader> DdsDomain::create_serialized_reader(
+    const std::string& topic, const std::string& dds_type_name, const QoS& qos,
+    std::function<void(SerializedSample&&)> on_sample) {
+  dds::Topic* dds_topic = impl_->acquire_topic(
+      topic, dds_type_name, [&] { return new SerializedTopicDataType(dds_type_name); });
+  return std::make_unique<Reader>(
+      *impl_, topic, dds_topic, qos, [] { return static_cast<void*>(new SerializedSample()); },
+      [](void* data) { delete static_cast<SerializedSample*>(data); },
+      [on_sample = std::move(on_sample)](void* data, const dds::SampleInfo& info) {
+        std::unique_ptr<SerializedSample> sample(static_cast<SerializedSample*>(data));
+        sample->source_time_ns = static_cast<TimeNs>(info.source_timestamp.seconds()) * 1000000000 +
+                                 info.source_timestamp.nanosec();
+        on_sample(std::move(*sample));
+      });
+}
+
+std::vector<DiscoveredEndpoint> DdsDomain::discovered_endpoints() const {
+  std::lock_guard<std::mutex> lock(impl_->discovery_mutex);
+  std::vector<DiscoveredEndpoint> result;
+  for (const auto& [guid, endpoint] : impl_->endpoints) result.push_back(endpoint);
+  return result;
+}
+
+void DdsDomain::set_type_mismatch_handler(TypeMismatchHandler handler) {
+  std::lock_guard<std::mutex> lock(impl_->discovery_mutex);
+  impl_->on_mismatch = std::move(handler);
+}
+
+std::string DdsDomain::participant_guid() const { return to_text(impl_->participant->guid()); }
+
+}  // namespace flisp::core::runtime

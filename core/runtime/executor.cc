@@ -1,0 +1,160 @@
+#include "core/runtime/executor.h"
+
+#include <pthread.h>
+#include <time.h>
+
+#include <chrono>
+#include <exception>
+
+namespace flisp::core::runtime {
+
+Executor::Executor(std::string name, std::function<void(const std::string&)> on_failure)
+    : name_(std::move(name)), on_failure_(std::move(on_failure)) {}
+
+Executor::~Executor() { stop(); }
+
+std::size_t Executor::add_input(const QoS& qos, ErasedHandler handler) {
+  inputs_.push_back(Input{qos, std::move(handler), {}, std::make_unique<InputCounters>()});
+  return inputs_.size() - 1;
+}
+
+std::size_t Executor::add_timer(std::function<void()> handler) {
+  timers_.push_back(Timer{std::move(handler), false});
+  return timers_.size() - 1;
+}
+
+void Executor::start() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (running_) return;
+  running_ = true;
+  thread_ = std::thread([this] { loop(); });
+}
+
+void Executor::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_) return;
+    running_ = false;
+  }
+  wake_.notify_all();
+  if (thread_.joinable()) thread_.join();
+  std::lock_guard<std::mutex> lock(mutex_);
+  queue_.clear();
+  for (Input& input : inputs_) input.pending.clear();
+  idle_.notify_all();
+}
+
+void Executor::post_message(std::size_t index, const ErasedMessage& message) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Input& input = inputs_[index];
+    input.counters->received.fetch_add(1, std::memory_order_relaxed);
+    if (!running_ || failed_) return;
+    const std::size_t limit =
+        input.qos.when_busy == WhenBusy::kKeepLatest ? 1 : std::max<uint32_t>(1, input.qos.depth);
+    if (input.pending.size() >= limit) {
+      // The oldest unhandled message makes room; its queued work item stays
+      // and will take the next message in line.
+      input.pending.pop_front();
+      input.counters->dropped.fetch_add(1, std::memory_order_relaxed);
+      input.pending.push_back(message);
+      return;
+    }
+    input.pending.push_back(message);
+    queue_.push_back(Work{Work::kInput, index, {}});
+  }
+  wake_.notify_one();
+}
+
+void Executor::post_timer(std::size_t index) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_ || failed_) return;
+    Timer& timer = timers_[index];
+    if (timer.pending) {
+      missed_timer_ticks_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    timer.pending = true;
+    queue_.push_back(Work{Work::kTimer, index, {}});
+  }
+  wake_.notify_one();
+}
+
+void Executor::post_task(std::function<void()> task) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!running_) return;
+    queue_.push_back(Work{Work::kTask, 0, std::move(task)});
+  }
+  wake_.notify_one();
+}
+
+void Executor::wait_idle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return !running_ || failed_ || (queue_.empty() && !busy_); });
+}
+
+void Executor::loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return !running_ || !queue_.empty(); });
+    if (!running_) break;
+    Work work = std::move(queue_.front());
+    queue_.pop_front();
+    std::function<void()> body;
+    if (work.kind == Work::kInput) {
+      Input& input = inputs_[work.index];
+      if (input.pending.empty()) {  // its message went to an earlier work item
+        if (queue_.empty()) idle_.notify_all();
+        continue;
+      }
+      ErasedMessage message = std::move(input.pending.front());
+      input.pending.pop_front();
+      body = [&input, message = std::move(message)] { input.handler(message); };
+    } else if (work.kind == Work::kTimer) {
+      timers_[work.index].pending = false;
+      body = timers_[work.index].handler;
+    } else {
+      body = std::move(work.task);
+    }
+    busy_ = true;
+    lock.unlock();
+    run(body);
+    lock.lock();
+    busy_ = false;
+    if (queue_.empty() || failed_) idle_.notify_all();
+    if (failed_) break;
+  }
+}
+
+void Executor::run(const std::function<void()>& body) {
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    body();
+  } catch (const std::exception& error) {
+    failed_ = true;
+    on_failure_(error.what());
+  } catch (...) {
+    failed_ = true;
+    on_failure_("unknown exception");
+  }
+  latency_.add(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace flisp::core::runtime
+
+namespace flisp::core::runtime {
+
+double Executor::thread_cpu_seconds() const {
+  clockid_t cpu_clock;
+  timespec time{};
+  if (!thread_.joinable() ||
+      pthread_getcpuclockid(const_cast<std::thread&>(thread_).native_handle(), &cpu_clock) != 0 ||
+      clock_gettime(cpu_clock, &time) != 0) {
+    return 0.0;
+  }
+  return static_cast<double>(time.tv_sec) + static_cast<double>(time.tv_nsec) * 1e-9;
+}
+
+}  // namespace flisp::core::runtime

@@ -1,0 +1,99 @@
+// One component's executor: a thread that runs its input handlers and timers
+// one at a time, in arrival order, applying each input's when-busy policy.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/component.h"
+#include "core/runtime/latency_stats.h"
+
+namespace flisp::core::runtime {
+
+/// Counters of one input, readable from any thread.
+struct InputCounters {
+  std::atomic<uint64_t> received{0};
+  std::atomic<uint64_t> dropped{0};  ///< discarded by the when-busy policy
+};
+
+class Executor {
+ public:
+  /// `on_failure` is called (on the executor thread) when a handler throws;
+  /// the executor then stops running handlers.
+  Executor(std::string name, std::function<void(const std::string& what)> on_failure);
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  /// Registers an input before start(); returns its index.
+  std::size_t add_input(const QoS& qos, ErasedHandler handler);
+  /// Registers a timer before start(); returns its index.
+  std::size_t add_timer(std::function<void()> handler);
+
+  void start();
+  /// Finishes the running handler, discards pending work and joins the thread.
+  void stop();
+
+  /// Thread-safe; applies the input's when-busy policy.
+  void post_message(std::size_t input, const ErasedMessage& message);
+  /// Thread-safe; a timer whose previous tick has not run yet is not queued
+  /// twice (the missed tick is counted).
+  void post_timer(std::size_t timer);
+  /// Runs `task` on the executor thread (lifecycle calls).
+  void post_task(std::function<void()> task);
+
+  /// Blocks until no work is queued or running (lock-step clocks).
+  void wait_idle();
+
+  const InputCounters& input_counters(std::size_t input) const { return *inputs_[input].counters; }
+  uint64_t missed_timer_ticks() const { return missed_timer_ticks_; }
+  LatencyStats& handler_latency() { return latency_; }
+  bool failed() const { return failed_; }
+  /// CPU time used by the executor thread so far [s].
+  double thread_cpu_seconds() const;
+
+ private:
+  struct Input {
+    QoS qos;
+    ErasedHandler handler;
+    std::deque<ErasedMessage> pending;
+    std::unique_ptr<InputCounters> counters;
+  };
+  struct Timer {
+    std::function<void()> handler;
+    bool pending = false;
+  };
+  // A queued unit of work: an input index, a timer index or a task.
+  struct Work {
+    enum Kind { kInput, kTimer, kTask } kind;
+    std::size_t index;
+    std::function<void()> task;
+  };
+
+  void loop();
+  void run(const std::function<void()>& body);
+
+  std::string name_;
+  std::function<void(const std::string&)> on_failure_;
+  std::vector<Input> inputs_;
+  std::vector<Timer> timers_;
+  std::deque<Work> queue_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable idle_;
+  bool running_ = false;
+  bool busy_ = false;
+  std::atomic<bool> failed_{false};
+  std::atomic<uint64_t> missed_timer_ticks_{0};
+  LatencyStats latency_;
+  std::thread thread_;
+};
+
+}  // namespace flisp::core::runtime

@@ -1,0 +1,272 @@
+#include "core/runtime/process.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "core/runtime/component_host.h"
+#include "core/runtime/dds_domain.h"
+#include "core/runtime/process_clock.h"
+#include "core/runtime/process_logger.h"
+#include "core/runtime/timer_scheduler.h"
+#include "core/runtime/topic_bus.h"
+#include "core/runtime/framework_topics.h"
+#include "flisp/msg/clock.h"
+#include "flisp/msg/health.h"
+#include "flisp/msg/log.h"
+
+namespace flisp::core::runtime {
+
+namespace {
+constexpr auto kHealthPeriod = std::chrono::seconds(1);
+// How often the lock-step loop looks for samples that arrived after its ack.
+constexpr auto kLockstepPoll = std::chrono::milliseconds(2);
+
+const ProcessSpec& find_process_or_throw(const Deployment& deployment, const std::string& name) {
+  const ProcessSpec* spec = deployment.find_process(name);
+  if (spec == nullptr) {
+    std::string known;
+    for (const auto& p : deployment.processes) known += (known.empty() ? "" : ", ") + p.name;
+    throw ConfigError({deployment.file, 0, 0},
+                      "no process named '" + name + "' in deployment '" + deployment.name +
+                          "'; its processes: " + known);
+  }
+  return *spec;
+}
+
+std::string participant_info(const ProcessSpec& spec) {
+  return "host=" + spec.host + ";process=" + spec.name + ";pid=" + std::to_string(getpid());
+}
+}  // namespace
+
+struct Process::Impl {
+  Impl(const Deployment& d, const std::string& process_name)
+      : deployment(d),
+        spec(find_process_or_throw(d, process_name)),
+        clock(d.clock.mode),
+        dds(d.domain_id, d.transport, d.name + "/" + spec.name, participant_info(spec)),
+        bus(dds),
+        logger(spec.host, spec.name, clock) {}
+
+  void build();
+  void health_loop();
+  void clock_loop();
+  void on_tick(const msg::ClockTick& tick);
+  void wait_all_idle();
+  void publish_ack(uint64_t step);
+  void fail(const std::string& component, const std::string& what);
+
+  Deployment deployment;
+  ProcessSpec spec;
+  ProcessClock clock;
+  DdsDomain dds;
+  TopicBus bus;
+  ProcessLogger logger;
+  std::vector<std::unique_ptr<ComponentHost>> components;
+  TimerScheduler timers;
+  TopicPublisher* health_publisher = nullptr;
+  TopicPublisher* log_publisher = nullptr;
+  TopicPublisher* ack_publisher = nullptr;
+
+  std::mutex mutex;
+  std::condition_variable wake;
+  bool stop_requested = false;
+  bool running = false;
+  std::atomic<bool> component_failed{false};
+  std::deque<msg::ClockTick> ticks;
+  std::atomic<uint64_t> acknowledged_step{0};
+  std::thread health_thread;
+  std::thread clock_thread;
+};
+
+void Process::Impl::build() {
+  dds.set_type_mismatch_handler([this](const std::string& topic, const std::string& ours,
+                                       const std::string& theirs, const std::string& remote) {
+    logger.log("", LogLevel::kError,
+               "type mismatch on topic '" + topic + "': " + remote + " uses " + theirs +
+                   " but this process was built with " + ours +
+                   "; they will not exchange data. Rebuild both from the same idl/.");
+  });
+  for (const ComponentSpec& component : spec.components) {
+    components.push_back(std::make_unique<ComponentHost>(
+        component, bus, clock, logger,
+        [this](const std::string& name, const std::string& what) { fail(name, what); }));
+  }
+  const QoS health_qos{Reliability::kReliable, Durability::kTransientLocal,
+                       static_cast<uint32_t>(std::max<std::size_t>(1, components.size())),
+                       WhenBusy::kQueue};
+  health_publisher = &bus.add_publisher(kHealthTopic, type_info<msg::ComponentHealth>(),
+                                        health_qos, "process '" + spec.name + "'");
+  log_publisher = &bus.add_publisher(kLogTopic, type_info<msg::LogRecord>(),
+                                     {Reliability::kReliable, Durability::kVolatile, 64,
+                                      WhenBusy::kQueue},
+                                     "process '" + spec.name + "'");
+  if (deployment.clock.mode != ClockMode::kReal) {
+    bus.add_subscriber(deployment.clock.topic, type_info<msg::ClockTick>(),
+                       {Reliability::kReliable, Durability::kVolatile, 64, WhenBusy::kQueue},
+                       "process '" + spec.name + "' clock", [this](const ErasedMessage& message) {
+                         std::lock_guard<std::mutex> lock(mutex);
+                         ticks.push_back(*std::static_pointer_cast<const msg::ClockTick>(message));
+                         wake.notify_all();
+                       });
+  }
+  if (deployment.clock.mode == ClockMode::kLockstep) {
+    ack_publisher = &bus.add_publisher(kClockAckTopic, type_info<msg::ClockAck>(),
+                                       {Reliability::kReliable, Durability::kVolatile, 64,
+                                        WhenBusy::kQueue},
+                                       "process '" + spec.name + "' clock");
+  }
+  bus.exclude_from_accounting(kHealthTopic);
+  bus.exclude_from_accounting(kLogTopic);
+  bus.exclude_from_accounting(deployment.clock.topic);
+  bus.exclude_from_accounting(kClockAckTopic);
+  bus.connect();
+  logger.set_publisher(log_publisher);
+  for (auto& component : components) {
+    for (const auto& timer : component->timers()) {
+      Executor* executor = &component->executor();
+      const std::size_t index = timer.index;
+      timers.add(timer.period_ns, [executor, index] { executor->post_timer(index); });
+    }
+  }
+}
+
+void Process::Impl::fail(const std::string& component, const std::string& what) {
+  logger.log(component, LogLevel::kFatal, "handler threw: " + what + "; stopping the process");
+  component_failed = true;
+  std::lock_guard<std::mutex> lock(mutex);
+  wake.notify_all();
+}
+
+void Process::Impl::health_loop() {
+  auto last = std::chrono::steady_clock::now();
+  uint32_t seq = 0;
+  std::unique_lock<std::mutex> lock(mutex);
+  while (running) {
+    wake.wait_for(lock, kHealthPeriod, [this] { return !running; });
+    const auto now = std::chrono::steady_clock::now();
+    const double period_s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    lock.unlock();
+    for (auto& component : components) {
+      auto health = std::make_shared<msg::ComponentHealth>();
+      health->header().stamp(to_msg_time(clock.now()));
+      health->header().seq(seq++);
+      health->host(spec.host);
+      health->process(spec.name);
+      health->pid(static_cast<uint32_t>(getpid()));
+      component->fill_health(*health, deployment.transport.shared_memory, period_s);
+      health_publisher->publish(health);
+    }
+    lock.lock();
+  }
+}
+
+void Process::Impl::wait_all_idle() {
+  for (auto& component : components) component->executor().wait_idle();
+}
+
+void Process::Impl::publish_ack(uint64_t step) {
+  auto ack = std::make_shared<msg::ClockAck>();
+  ack->process(spec.name);
+  ack->step(step);
+  ack->samples_sent(bus.samples_sent());
+  ack->samples_received(bus.samples_received());
+  ack_publisher->publish(ack);
+  acknowledged_step = step;
+}
+
+void Process::Impl::on_tick(const msg::ClockTick& tick) {
+  clock.set_simulated_now(from_msg_time(tick.now()));
+  timers.advance_to(from_msg_time(tick.now()));
+}
+
+void Process::Impl::clock_loop() {
+  uint64_t last_step = 0;
+  uint64_t received_at_ack = 0;
+  std::unique_lock<std::mutex> lock(mutex);
+  while (running) {
+    wake.wait_for(lock, kLockstepPoll, [this] { return !running || !ticks.empty(); });
+    if (!running) break;
+    if (!ticks.empty()) {
+      const msg::ClockTick tick = ticks.front();
+      ticks.pop_front();
+      lock.unlock();
+      on_tick(tick);
+      last_step = tick.step();
+    } else if (ack_publisher != nullptr && last_step > 0 &&
+               bus.samples_received() != received_at_ack) {
+      lock.unlock();  // samples from other processes arrived after our ack: re-acknowledge
+    } else {
+      continue;
+    }
+    if (ack_publisher != nullptr) {
+      wait_all_idle();
+      received_at_ack = bus.samples_received();
+      publish_ack(last_step);
+    }
+    lock.lock();
+  }
+}
+
+Process::Process(const Deployment& deployment, const std::string& process_name)
+    : impl_(std::make_unique<Impl>(deployment, process_name)) {
+  impl_->build();
+}
+
+Process::~Process() { stop(); }
+
+void Process::start() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (impl_->running) return;
+    impl_->running = true;
+  }
+  for (auto& component : impl_->components) component->start();
+  if (impl_->deployment.clock.mode == ClockMode::kReal) {
+    impl_->timers.start_real_time();
+  } else {
+    impl_->clock_thread = std::thread([this] { impl_->clock_loop(); });
+  }
+  impl_->health_thread = std::thread([this] { impl_->health_loop(); });
+  impl_->logger.log("", LogLevel::kInfo,
+                    "started " + std::to_string(impl_->components.size()) + " component(s) on domain " +
+                        std::to_string(impl_->deployment.domain_id));
+}
+
+void Process::stop() {
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    if (!impl_->running) return;
+    impl_->running = false;
+  }
+  impl_->wake.notify_all();
+  impl_->timers.stop();
+  if (impl_->clock_thread.joinable()) impl_->clock_thread.join();
+  if (impl_->health_thread.joinable()) impl_->health_thread.join();
+  for (auto& component : impl_->components) component->stop();
+  impl_->logger.set_publisher(nullptr);
+  impl_->bus.disconnect();
+}
+
+void Process::request_stop() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  impl_->stop_requested = true;
+  impl_->wake.notify_all();
+}
+
+int Process::wait() {
+  std::unique_lock<std::mutex> lock(impl_->mutex);
+  impl_->wake.wait(lock, [this] { return impl_->stop_requested || impl_->component_failed; });
+  return impl_->component_failed ? kExitComponentFailed : 0;
+}
+
+uint64_t Process::acknowledged_step() const { return impl_->acknowledged_step; }
+
+}  // namespace flisp::core::runtime

@@ -1,0 +1,48 @@
+// A process of a deployment: loads its components, connects their ports (in
+// process directly, to other processes over Fast DDS), drives their timers and
+// clock, and publishes their health.
+//
+//   Deployment deployment = load_deployment("config/deployments/demo.yaml");
+//   Process process(deployment, "producer");   // throws ConfigError
+//   process.start();
+//   ...                                         // until a signal
+//   process.stop();
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/deployment.h"
+
+namespace flisp::core::runtime {
+
+/// Exit status of a process whose component failed (a handler threw).
+constexpr int kExitComponentFailed = 70;
+
+class Process {
+ public:
+  /// Loads the components of `process_name`; throws ConfigError on bad config
+  /// (unknown process or component type, bad parameters, port type clashes).
+  Process(const Deployment& deployment, const std::string& process_name);
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  void start();
+  /// Stops timers and components, then deletes every DDS entity.
+  void stop();
+  /// Thread-safe; makes wait() return.
+  void request_stop();
+  /// Blocks until request_stop() or a component failure. Returns 0, or
+  /// kExitComponentFailed when a component failed.
+  int wait();
+
+  /// In lock-step mode, the last step acknowledged (tests).
+  uint64_t acknowledged_step() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace flisp::core::runtime

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# One entry point for a fresh Debian 12 machine (run as root):
+#   bash setup.sh run    install what is needed, build, run the main job
+#   bash setup.sh test   install what is needed, build, run the whole test suite
+#   bash setup.sh build  install and build only
+# Extra arguments after `run` go to `flisp launch`.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian packages the build and the tests need (docs/dependencies.md says why).
+PACKAGES=(
+  g++ cmake make ccache pkg-config git ca-certificates
+  fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
+  libeigen3-dev libpcl-dev libopencv-dev libprotobuf-dev protobuf-compiler
+  catch2 libyaml-cpp-dev
+  cyclonedds-dev cyclonedds-tools
+  iproute2 procps
+)
+BUILD_DIR=${FLISP_BUILD_DIR:-build}
+JOBS=$(nproc)
+
+install_packages() {
+  local missing=()
+  for package in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$package")
+  done
+  if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -q
+    apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+}
+
+build() {
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  cmake --build "$BUILD_DIR" -j"$JOBS"
+}
+
+case "${1:-}" in
+  run)
+    shift
+    install_packages
+    build
+    exec "$BUILD_DIR/apps/flisp" launch config/deployments/demo.yaml "$@"
+    ;;
+  test)
+    install_packages
+    build
+    cd "$BUILD_DIR"
+    # Every test uses its own DDS domain id, so they run in parallel.
+    ctest --output-on-failure -j"$JOBS" --timeout 900
+    ;;
+  build)
+    install_packages
+    build
+    ;;
+  *)
+    echo "usage: bash setup.sh run|test|build" >&2
+    exit 2
+    ;;
+esac

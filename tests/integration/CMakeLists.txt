@@ -1,0 +1,9 @@
+# Multi-process tests: each starts real `flisp` processes from a deployment file
+# on its own DDS domain id and waits on conditions, never on fixed sleeps.
+file(GLOB integration_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(test_source ${integration_tests})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  flisp_test(integration_${test_name} SOURCES ${test_source}
+    LIBS flisp_runtime flisp_test_support LABELS integration TIMEOUT 600)
+  add_dependencies(integration_${test_name} flisp)
+endforeach()
