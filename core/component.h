@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/clock.h"
+#include "core/input_sync.h"
 #include "core/logger.h"
 #include "core/parameters.h"
 #include "core/qos.h"
@@ -129,6 +130,41 @@ class Component {
                          handler(std::static_pointer_cast<const T>(message));
                        });
   }
+
+  /// Approximate-time synchronisation: `handler(primary, secondary)` for each
+  /// primary message with the secondary message nearest in stamp, within
+  /// `tolerance_s` (see NearestStampSync). Returns the synchroniser, whose
+  /// unmatched() counts primaries dropped for lack of a close secondary.
+  template <class Primary, class Secondary>
+  std::shared_ptr<NearestStampSync<Primary, Secondary>> declare_synchronized_inputs(
+      const std::string& primary_port, const std::string& secondary_port, double tolerance_s,
+      std::function<void(const MessagePtr<Primary>&, const MessagePtr<Secondary>&)> handler,
+      const QoS& primary_qos = {}, const QoS& secondary_qos = kSecondaryQoS) {
+    auto sync = std::make_shared<NearestStampSync<Primary, Secondary>>(
+        seconds_to_ns(tolerance_s), secondary_qos.depth, primary_qos.depth, std::move(handler));
+    declare_input<Primary>(
+        primary_port, [sync](const MessagePtr<Primary>& m) { sync->add_primary(m); }, primary_qos);
+    declare_input<Secondary>(
+        secondary_port, [sync](const MessagePtr<Secondary>& m) { sync->add_secondary(m); },
+        secondary_qos);
+    return sync;
+  }
+
+  /// `handler(a, b)` with the latest message of each input whenever either
+  /// arrives, once both have delivered one.
+  template <class A, class B>
+  void declare_latest_of_each(const std::string& port_a, const std::string& port_b,
+                              std::function<void(const MessagePtr<A>&, const MessagePtr<B>&)> handler,
+                              const QoS& qos_a = {}, const QoS& qos_b = {}) {
+    auto latest = std::make_shared<LatestOfEach<A, B>>(std::move(handler));
+    declare_input<A>(port_a, [latest](const MessagePtr<A>& m) { latest->template set<0>(m); }, qos_a);
+    declare_input<B>(port_b, [latest](const MessagePtr<B>& m) { latest->template set<1>(m); }, qos_b);
+  }
+
+  /// Secondary inputs of synchronisers queue (no message may be skipped) and
+  /// keep two seconds of a 100 Hz stream.
+  static constexpr QoS kSecondaryQoS{Reliability::kReliable, Durability::kVolatile, 200,
+                                     WhenBusy::kQueue};
 
   void declare_timer(const std::string& name, double period_s, std::function<void()> handler) {
     context_.add_timer(name, period_s, std::move(handler));

@@ -19,7 +19,8 @@ std::map<std::string, ComponentTypeEntry>& entries() {
 bool ComponentRegistry::add(const std::string& type_name, const std::string& description,
                             ComponentFactory factory) {
   const bool inserted =
-      entries().emplace(type_name, ComponentTypeEntry{type_name, description, std::move(factory)})
+      entries()
+          .emplace(type_name, ComponentTypeEntry{type_name, description, std::move(factory)})
           .second;
   if (!inserted) {
     std::cerr << "flisp: component type '" << type_name

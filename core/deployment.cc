@@ -1,6 +1,7 @@
 #include "core/deployment.h"
 
 #include <arpa/inet.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <charconv>
@@ -10,8 +11,6 @@
 #include <functional>
 #include <sstream>
 #include <utility>
-
-#include <yaml-cpp/yaml.h>
 
 namespace flisp::core {
 
@@ -104,8 +103,9 @@ class Reader {
 
   Entry root(const YAML::Node& node) const { return {node, "", location_of(node, file_)}; }
 
-  /// Checks that `map` is a mapping whose keys are all in `allowed`.
+  /// Checks that `map` is a mapping (null: an empty one) whose keys are all in `allowed`.
   void expect_keys(const Entry& map, const std::vector<std::string>& allowed) const {
+    if (map.node.IsNull()) return;
     if (!map.node.IsMap()) reject(map, "a mapping with keys {" + join(allowed) + "}");
     for (const auto& pair : map.node) {
       const std::string key = pair.first.Scalar();
@@ -182,8 +182,8 @@ class Reader {
     const std::string text = entry.node.IsScalar() ? entry.node.Scalar() : "";
     uint64_t value = 0;
     const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-    const bool parsed = !text.empty() && result.ec == std::errc() &&
-                        result.ptr == text.data() + text.size();
+    const bool parsed =
+        !text.empty() && result.ec == std::errc() && result.ptr == text.data() + text.size();
     if (!parsed || value < min || value > max) {
       reject(entry, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
     }
@@ -205,8 +205,8 @@ class Reader {
   std::string name_of(const Entry& entry, bool allow_dash) const {
     const std::string text = non_empty_text(entry);
     for (const char c : text) {
-      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                      (c >= '0' && c <= '9') || c == '_' || (allow_dash && c == '-');
+      const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '_' || (allow_dash && c == '-');
       if (!ok) {
         fail(entry.where, entry.path,
              "'" + text + "' is not a valid name (letters, digits, '_'" +
@@ -310,8 +310,8 @@ std::vector<HostSpec> read_hosts(const Reader& reader, const std::optional<Entry
   for (const Entry& element : reader.elements(*entry)) {
     reader.expect_keys(element, {"name", "address"});
     const Entry name = reader.need(element, "name");
-    HostSpec host{reader.name_of(name, true),
-                  reader.ipv4(reader.need(element, "address")), element.where};
+    HostSpec host{reader.name_of(name, true), reader.ipv4(reader.need(element, "address")),
+                  element.where};
     names.add(host.name, name);
     hosts.push_back(std::move(host));
   }
@@ -342,9 +342,9 @@ QoSOverride read_qos_override(const Reader& reader, const Entry& entry,
     qos.depth = reader.integer(*e, 1, kMaxQueueDepth);
   }
   if (const auto e = reader.find(entry, "when_busy")) {
-    qos.when_busy = reader.choice<WhenBusy>(
-        *e, {{to_string(WhenBusy::kKeepLatest), WhenBusy::kKeepLatest},
-             {to_string(WhenBusy::kQueue), WhenBusy::kQueue}});
+    qos.when_busy =
+        reader.choice<WhenBusy>(*e, {{to_string(WhenBusy::kKeepLatest), WhenBusy::kKeepLatest},
+                                     {to_string(WhenBusy::kQueue), WhenBusy::kQueue}});
   }
   return qos;
 }
@@ -370,11 +370,11 @@ ComponentSpec read_component(const Reader& reader, const Entry& entry, UniqueNam
                          });
   }
   if (const auto qos = reader.find(entry, "qos")) {
-    reader.for_each_pair(*qos, "port names to QoS settings",
-                         [&](const std::string& port, const SourceLocation& where,
-                             const Entry& settings) {
-                           component.qos[port] = read_qos_override(reader, settings, where);
-                         });
+    reader.for_each_pair(
+        *qos, "port names to QoS settings",
+        [&](const std::string& port, const SourceLocation& where, const Entry& settings) {
+          component.qos[port] = read_qos_override(reader, settings, where);
+        });
   }
   return component;
 }
@@ -419,8 +419,8 @@ Deployment parse_deployment(const std::string& yaml_text, const std::string& fil
   const ParameterTree document = ParameterTree::parse(yaml_text, file);
   const Reader reader(file);
   const Entry root = reader.root(document.node());
-  reader.expect_keys(root, {"name", "domain_id", "clock", "transport", "hosts", "processes",
-                            "external_topics"});
+  reader.expect_keys(
+      root, {"name", "domain_id", "clock", "transport", "hosts", "processes", "external_topics"});
 
   Deployment deployment;
   deployment.file = file;
@@ -463,8 +463,8 @@ Deployment load_deployment(const std::string& path) {
   }
   std::ifstream in(path);
   if (!in) {
-    throw ConfigError({path, 0, 0},
-                      std::string("cannot read the deployment file (") + std::strerror(errno) + ")");
+    throw ConfigError({path, 0, 0}, std::string("cannot read the deployment file (") +
+                                        std::strerror(errno) + ")");
   }
   std::ostringstream text;
   text << in.rdbuf();

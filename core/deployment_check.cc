@@ -113,12 +113,11 @@ class Checker {
     for (const auto& [port, qos] : spec.qos) {
       const DeclaredPort* declared = context.find_port(port);
       if (declared == nullptr) {
-        problem(qos.where, label(spec) + ": qos key '" + port + "' is not a port; " +
-                               port_list(context));
+        problem(qos.where,
+                label(spec) + ": qos key '" + port + "' is not a port; " + port_list(context));
       } else if (!declared->is_input && qos.when_busy) {
-        problem(qos.where, label(spec) + ": qos." + port +
-                               ".when_busy applies to inputs only; '" + port +
-                               "' is an output");
+        problem(qos.where, label(spec) + ": qos." + port + ".when_busy applies to inputs only; '" +
+                               port + "' is an output");
       }
     }
   }
@@ -219,8 +218,8 @@ std::string DeploymentCheckReport::brief_report() const {
     text += "valid: " + std::to_string(processes) + " processes, " + std::to_string(components) +
             " components, " + std::to_string(topics) + " topics\n";
   } else {
-    text += std::to_string(problems.size()) +
-            (problems.size() == 1 ? " problem" : " problems") + "\n";
+    text +=
+        std::to_string(problems.size()) + (problems.size() == 1 ? " problem" : " problems") + "\n";
   }
   for (const DeploymentProblem& problem : problems) text += problem.to_string() + "\n";
   if (unconstructed > 0) {

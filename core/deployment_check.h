@@ -31,7 +31,7 @@ struct DeploymentCheckReport {
   std::string file;
   int processes = 0;
   int components = 0;
-  int topics = 0;          ///< distinct topics of all recorded ports
+  int topics = 0;  ///< distinct topics of all recorded ports
   /// Components that could not be constructed; when > 0, inputs without a
   /// publisher are not reported (the missing publisher may be among them).
   int unconstructed = 0;

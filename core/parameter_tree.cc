@@ -1,9 +1,9 @@
 #include "core/parameter_tree.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <set>
 #include <utility>
-
-#include <yaml-cpp/yaml.h>
 
 namespace flisp::core {
 
@@ -56,8 +56,7 @@ ParameterTree::ParameterTree() : impl_(new Impl{YAML::Node(YAML::NodeType::Map),
 ParameterTree::ParameterTree(const YAML::Node& node, std::string file)
     : impl_(new Impl{node.IsNull() ? YAML::Node(YAML::NodeType::Map) : node, std::move(file)}) {
   if (!impl_->node.IsMap()) {
-    throw ConfigError(location_of(node, impl_->file),
-                      "expected a mapping (key: value pairs)");
+    throw ConfigError(location_of(node, impl_->file), "expected a mapping (key: value pairs)");
   }
 }
 

@@ -14,8 +14,8 @@ namespace flisp::core {
 
 namespace {
 
-using ValuePtr = std::variant<bool*, int32_t*, uint32_t*, int64_t*, uint64_t*, double*, std::string*,
-                              std::vector<double>*, std::vector<std::string>*>;
+using ValuePtr = std::variant<bool*, int32_t*, uint32_t*, int64_t*, uint64_t*, double*,
+                              std::string*, std::vector<double>*, std::vector<std::string>*>;
 
 template <class T>
 constexpr bool kIsNumber = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
@@ -124,8 +124,9 @@ std::string parse_scalar(const std::string& text, double& out) {
     return "";
   }
   if (result.ec == std::errc::result_out_of_range) return "out of the range of a double";
-  return is_non_finite_spelling(text) ? "expected a finite number (NaN and infinity are not allowed)"
-                                      : "expected a number";
+  return is_non_finite_spelling(text)
+             ? "expected a finite number (NaN and infinity are not allowed)"
+             : "expected a number";
 }
 
 std::string parse_scalar(const std::string& text, std::string& out) {
@@ -136,7 +137,7 @@ std::string parse_scalar(const std::string& text, std::string& out) {
 struct Field {
   std::string name;
   ValuePtr value;
-  bool usable = true;   ///< read without error, so constraints apply
+  bool usable = true;  ///< read without error, so constraints apply
   bool from_config = false;
 };
 
@@ -195,9 +196,8 @@ struct ParameterDeclaration::Impl {
 };
 
 template <class T>
-FieldCheck ParameterDeclaration::Impl::declare(ParameterDeclaration* owner,
-                                               const std::string& name, T& value,
-                                               const std::string& description) {
+FieldCheck ParameterDeclaration::Impl::declare(ParameterDeclaration* owner, const std::string& name,
+                                               T& value, const std::string& description) {
   for (const Field& existing : fields) {
     if (existing.name == name) {
       throw std::logic_error(label + ": parameter '" + name + "' is declared twice");
@@ -340,7 +340,8 @@ void ParameterDeclaration::finish() {
   std::string message = impl.problems.front().text;
   for (std::size_t i = 1; i < impl.problems.size(); ++i) {
     const std::string where = impl.problems[i].where.to_string();
-    message += "\n" + (where.empty() ? impl.problems[i].text : where + ": " + impl.problems[i].text);
+    message +=
+        "\n" + (where.empty() ? impl.problems[i].text : where + ": " + impl.problems[i].text);
   }
   throw ConfigError(impl.problems.front().where, message);
 }
@@ -414,8 +415,8 @@ FieldCheck& FieldCheck::one_of(const std::vector<std::string>& choices) {
         } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
           for (std::size_t i = 0; field.usable && i < value->size(); ++i) {
             if (allowed((*value)[i])) continue;
-            impl.field_problem(field, "element " + std::to_string(i) + " (" +
-                                          quoted((*value)[i]) + ") must be " + requirement);
+            impl.field_problem(field, "element " + std::to_string(i) + " (" + quoted((*value)[i]) +
+                                          ") must be " + requirement);
             break;
           }
         } else {
@@ -436,8 +437,8 @@ FieldCheck& FieldCheck::size(std::size_t n) {
         using T = std::remove_pointer_t<decltype(value)>;
         if constexpr (kIsList<T>) {
           if (field.usable && value->size() != n) {
-            impl.field_problem(field, "must have exactly " + std::to_string(n) +
-                                          " elements, not " + std::to_string(value->size()));
+            impl.field_problem(field, "must have exactly " + std::to_string(n) + " elements, not " +
+                                          std::to_string(value->size()));
           }
         } else {
           throw std::logic_error("FieldCheck::size: parameter '" + field.name + "' is a " +

@@ -36,7 +36,8 @@ class ParameterTree;  // config values of one component (YAML inside, see parame
 /// One declared parameter, for `flisp component describe` and docs.
 struct ParameterDescription {
   std::string name;
-  std::string type;           ///< "double", "int", "bool", "string", "double[]", ...
+  std::string type;           ///< "bool", "int32", "uint32", "int64", "uint64", "double",
+                              ///< "string", "double[]" or "string[]"
   std::string default_value;  ///< as text
   std::string description;
   std::string constraint;     ///< e.g. "in [0.1, 1000]", "one of {a, b}", ""
@@ -45,6 +46,9 @@ struct ParameterDescription {
 class ParameterDeclaration;
 
 /// Returned by ParameterDeclaration::field to add constraints to that field.
+/// Each checks the value just read (not a value that failed to parse) and
+/// records its rule in the description; a constraint that does not fit the
+/// field's type (range() on a string) throws std::logic_error.
 class FieldCheck {
  public:
   /// Value (or, for lists, every element) within [min, max].
@@ -53,7 +57,7 @@ class FieldCheck {
   FieldCheck& positive();
   /// Strings and lists: not empty.
   FieldCheck& non_empty();
-  /// Strings: one of the given choices.
+  /// Strings (or every element of a string list): one of the given choices.
   FieldCheck& one_of(const std::vector<std::string>& choices);
   /// Lists: exactly n elements.
   FieldCheck& size(std::size_t n);
@@ -68,11 +72,14 @@ class FieldCheck {
 class ParameterDeclaration {
  public:
   /// Reads from `tree` (may be null: defaults only, e.g. for describe).
+  /// `component_label` ("component 'x' (type)") starts every problem's text.
   ParameterDeclaration(const ParameterTree* tree, std::string component_label);
   ~ParameterDeclaration();
   ParameterDeclaration(const ParameterDeclaration&) = delete;
   ParameterDeclaration& operator=(const ParameterDeclaration&) = delete;
 
+  /// Declares `value` under `name` and reads it from the tree when present
+  /// (problems are kept for finish()); a name declared twice throws std::logic_error.
   FieldCheck field(const std::string& name, bool& value, const std::string& description);
   FieldCheck field(const std::string& name, int32_t& value, const std::string& description);
   FieldCheck field(const std::string& name, uint32_t& value, const std::string& description);
@@ -87,7 +94,11 @@ class ParameterDeclaration {
 
   /// Records a cross-field problem of validate(); `where_field` locates it.
   void add_error(const std::string& where_field, const std::string& message);
-  /// Throws one ConfigError listing every problem found (unknown keys included).
+  /// Throws one ConfigError listing every problem found (unknown keys
+  /// included): what() has one "file:line:col: <label>: parameter 'x' = v: rule"
+  /// line per problem; where() is the first problem's location. Values must be
+  /// plain YAML scalars of the field's type: "abc" is no double, "-3" no
+  /// uint32, NaN and infinity are rejected, and a list is no scalar.
   void finish();
   const std::vector<ParameterDescription>& descriptions() const;
 

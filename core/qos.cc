@@ -33,9 +33,8 @@ std::string to_string(WhenBusy value) {
 }
 
 std::string to_string(const QoS& qos) {
-  return "reliability=" + to_string(qos.reliability) + " durability=" +
-         to_string(qos.durability) + " depth=" + std::to_string(qos.depth) +
-         " when_busy=" + to_string(qos.when_busy);
+  return "reliability=" + to_string(qos.reliability) + " durability=" + to_string(qos.durability) +
+         " depth=" + std::to_string(qos.depth) + " when_busy=" + to_string(qos.when_busy);
 }
 
 }  // namespace flisp::core

@@ -45,8 +45,7 @@ struct RecordingContext::Impl {
   std::vector<DeclaredTimer> timers;
 
   [[noreturn]] void fail(const std::string& message) const {
-    throw ConfigError(spec.where,
-                      "component '" + spec.name + "' (" + spec.type + "): " + message);
+    throw ConfigError(spec.where, "component '" + spec.name + "' (" + spec.type + "): " + message);
   }
 
   void add_port(const std::string& port, const TypeInfo& type, const QoS& qos, bool is_input,

@@ -19,17 +19,17 @@
 namespace flisp::core {
 
 struct DeclaredPort {
-  std::string port;        ///< name the component declared
-  std::string topic;       ///< topic after the deployment's remap
-  const TypeInfo* type;    ///< message type (never null)
-  QoS qos;                 ///< declared QoS with the deployment's override applied
+  std::string port;      ///< name the component declared
+  std::string topic;     ///< topic after the deployment's remap
+  const TypeInfo* type;  ///< message type (never null)
+  QoS qos;               ///< declared QoS with the deployment's override applied
   bool is_input;
-  ErasedHandler handler;   ///< inputs: the component's handler; outputs: empty
+  ErasedHandler handler;  ///< inputs: the component's handler; outputs: empty
 };
 
 struct DeclaredTimer {
   std::string name;
-  double period_s;               ///< > 0 and finite [s]
+  double period_s;  ///< > 0 and finite [s]
   std::function<void()> handler;
 };
 
@@ -53,8 +53,7 @@ class RecordingContext : public ComponentContext {
                                 const QoS& qos) override;
   void add_input(const std::string& port, const TypeInfo& type, const QoS& qos,
                  ErasedHandler handler) override;
-  void add_timer(const std::string& name, double period_s,
-                 std::function<void()> handler) override;
+  void add_timer(const std::string& name, double period_s, std::function<void()> handler) override;
 
   /// Ports in declaration order, inputs and outputs together.
   const std::vector<DeclaredPort>& ports() const;

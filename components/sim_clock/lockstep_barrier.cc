@@ -9,8 +9,8 @@ LockstepBarrier::LockstepBarrier(std::vector<std::string> processes) {
 void LockstepBarrier::acknowledge(const std::string& process, uint64_t step, uint64_t samples_sent,
                                   uint64_t samples_received) {
   auto it = acks_.find(process);
-  if (it == acks_.end() || step < it->second.step) return;
-  it->second = Ack{step, samples_sent, samples_received};
+  if (it == acks_.end() || (it->second.seen && step < it->second.step)) return;
+  it->second = Ack{true, step, samples_sent, samples_received};
 }
 
 bool LockstepBarrier::complete(uint64_t step) const {
@@ -20,7 +20,7 @@ bool LockstepBarrier::complete(uint64_t step) const {
 std::vector<std::string> LockstepBarrier::missing(uint64_t step) const {
   std::vector<std::string> result;
   for (const auto& [process, ack] : acks_) {
-    if (ack.step < step) result.push_back(process);
+    if (!ack.seen || ack.step < step) result.push_back(process);
   }
   return result;
 }

@@ -19,6 +19,7 @@ class LockstepBarrier {
   void acknowledge(const std::string& process, uint64_t step, uint64_t samples_sent,
                    uint64_t samples_received);
   /// True when all processes acknowledged `step` and no sample is in flight.
+  /// complete(0): every process has announced itself (ready for the first tick).
   bool complete(uint64_t step) const;
   /// Processes that have not acknowledged `step` yet, for timeout messages.
   std::vector<std::string> missing(uint64_t step) const;
@@ -27,6 +28,7 @@ class LockstepBarrier {
 
  private:
   struct Ack {
+    bool seen = false;
     uint64_t step = 0;
     uint64_t sent = 0;
     uint64_t received = 0;

@@ -47,7 +47,10 @@ class SimClock : public core::Component {
       : Component(context),
         params_(declare_parameters<SimClockParams>()),
         barrier_(params_.lockstep_processes) {
-    clock_out_ = declare_output<msg::ClockTick>("clock");
+    // Transient-local: a process whose reader matches late still gets the tick.
+    clock_out_ = declare_output<msg::ClockTick>(
+        "clock", core::QoS{core::Reliability::kReliable, core::Durability::kTransientLocal, 1,
+                           core::WhenBusy::kKeepLatest});
     declare_input<msg::ClockAck>(
         "clock_ack",
         [this](const core::MessagePtr<msg::ClockAck>& ack) {
@@ -79,6 +82,7 @@ class SimClock : public core::Component {
     const auto wall_start = std::chrono::steady_clock::now();
     const core::TimeNs step_ns = core::seconds_to_ns(params_.step_s);
     const core::TimeNs start_ns = core::seconds_to_ns(params_.start_time_s);
+    if (!params_.lockstep_processes.empty() && !wait_for_processes()) return;
     for (uint64_t step = 1;; ++step) {
       const core::TimeNs elapsed_ns = static_cast<core::TimeNs>(step - 1) * step_ns;
       if (params_.duration_s > 0.0 && elapsed_ns > core::seconds_to_ns(params_.duration_s)) break;
@@ -95,6 +99,21 @@ class SimClock : public core::Component {
       if (!params_.lockstep_processes.empty() && !wait_for_barrier(step)) return;
     }
     log().info("simulated duration reached; no more ticks");
+  }
+
+  // Before the first tick: every lock-step process has announced itself
+  // (ClockAck step 0). False when stopping.
+  bool wait_for_processes() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (running_ && !barrier_.complete(0)) {
+      if (!acked_.wait_for(lock, std::chrono::duration<double>(params_.ack_timeout_s),
+                           [&] { return !running_ || barrier_.complete(0); })) {
+        std::string missing;
+        for (const auto& p : barrier_.missing(0)) missing += " " + p;
+        log().warn("waiting for lock-step processes to appear:" + missing);
+      }
+    }
+    return running_;
   }
 
   // False when stopping.

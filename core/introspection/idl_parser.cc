@@ -181,6 +181,7 @@ class Parser {
 
   // ---- names --------------------------------------------------------------
 
+  /// `name` declared in the current module: "flisp::msg::Header".
   std::string scoped(const std::string& name) const {
     std::string result;
     for (const std::string& module : scope_) result += module + "::";
@@ -249,9 +250,10 @@ class Parser {
     const DepthGuard guard(*this, keyword);
     const std::string name = expect_identifier("a module name after 'module'");
     expect("{", "after module '" + name + "'");
+    const std::string full_name = scoped(name);
     scope_.push_back(name);
     while (!is("}")) {
-      if (at_end()) fail_here("expected '}' closing module '" + scoped("") + "'");
+      if (at_end()) fail_here("expected '}' closing module '" + full_name + "'");
       parse_definition();
     }
     ++pos_;

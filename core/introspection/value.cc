@@ -34,8 +34,14 @@ const char* kind_name(Value::Kind kind) {
   return "?";
 }
 
+namespace {
+std::string with_article(const std::string& noun) {
+  return (noun.find_first_of("aeiou") == 0 ? "an " : "a ") + noun;
+}
+}  // namespace
+
 void Value::wrong_kind(const char* wanted) const {
-  throw std::invalid_argument(std::string("value is a ") + kind_name(kind()) + ", not a " + wanted);
+  throw std::invalid_argument("value is " + with_article(kind_name(kind())) + ", not " + with_article(wanted));
 }
 
 bool Value::is_number() const {

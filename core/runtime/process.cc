@@ -27,6 +27,8 @@ namespace {
 constexpr auto kHealthPeriod = std::chrono::seconds(1);
 // How often the lock-step loop looks for samples that arrived after its ack.
 constexpr auto kLockstepPoll = std::chrono::milliseconds(2);
+// How often a lock-step process announces itself until the first tick.
+constexpr auto kReadyPeriod = std::chrono::milliseconds(100);
 
 const ProcessSpec& find_process_or_throw(const Deployment& deployment, const std::string& name) {
   const ProcessSpec* spec = deployment.find_process(name);
@@ -70,9 +72,11 @@ struct Process::Impl {
   ProcessLogger logger;
   std::vector<std::unique_ptr<ComponentHost>> components;
   TimerScheduler timers;
-  TopicPublisher* health_publisher = nullptr;
-  TopicPublisher* log_publisher = nullptr;
-  TopicPublisher* ack_publisher = nullptr;
+  // Every process writes these topics, so they go straight to DDS rather than
+  // through the bus: a reader in this process then gets all processes' samples.
+  std::unique_ptr<DdsWriter> health_writer;
+  std::unique_ptr<DdsWriter> log_writer;
+  std::unique_ptr<DdsWriter> ack_writer;
 
   std::mutex mutex;
   std::condition_variable wake;
@@ -101,15 +105,12 @@ void Process::Impl::build() {
   const QoS health_qos{Reliability::kReliable, Durability::kTransientLocal,
                        static_cast<uint32_t>(std::max<std::size_t>(1, components.size())),
                        WhenBusy::kQueue};
-  health_publisher = &bus.add_publisher(kHealthTopic, type_info<msg::ComponentHealth>(),
-                                        health_qos, "process '" + spec.name + "'");
-  log_publisher = &bus.add_publisher(kLogTopic, type_info<msg::LogRecord>(),
-                                     {Reliability::kReliable, Durability::kVolatile, 64,
-                                      WhenBusy::kQueue},
-                                     "process '" + spec.name + "'");
+  health_writer = dds.create_writer(kHealthTopic, type_info<msg::ComponentHealth>(), health_qos);
+  log_writer = dds.create_writer(kLogTopic, type_info<msg::LogRecord>(),
+                                 {Reliability::kReliable, Durability::kVolatile, 64, WhenBusy::kQueue});
   if (deployment.clock.mode != ClockMode::kReal) {
     bus.add_subscriber(deployment.clock.topic, type_info<msg::ClockTick>(),
-                       {Reliability::kReliable, Durability::kVolatile, 64, WhenBusy::kQueue},
+                       {Reliability::kReliable, Durability::kTransientLocal, 64, WhenBusy::kQueue},
                        "process '" + spec.name + "' clock", [this](const ErasedMessage& message) {
                          std::lock_guard<std::mutex> lock(mutex);
                          ticks.push_back(*std::static_pointer_cast<const msg::ClockTick>(message));
@@ -117,17 +118,18 @@ void Process::Impl::build() {
                        });
   }
   if (deployment.clock.mode == ClockMode::kLockstep) {
-    ack_publisher = &bus.add_publisher(kClockAckTopic, type_info<msg::ClockAck>(),
-                                       {Reliability::kReliable, Durability::kVolatile, 64,
-                                        WhenBusy::kQueue},
-                                       "process '" + spec.name + "' clock");
+    ack_writer = dds.create_writer(kClockAckTopic, type_info<msg::ClockAck>(),
+                                   {Reliability::kReliable, Durability::kVolatile, 64,
+                                    WhenBusy::kQueue});
   }
-  bus.exclude_from_accounting(kHealthTopic);
-  bus.exclude_from_accounting(kLogTopic);
-  bus.exclude_from_accounting(deployment.clock.topic);
-  bus.exclude_from_accounting(kClockAckTopic);
+  // Lock-step accounting counts component data only.
+  for (const std::string& topic :
+       {deployment.clock.topic, std::string(kClockAckTopic), std::string(kHealthTopic),
+        std::string(kLogTopic)}) {
+    bus.exclude_from_accounting(topic);
+  }
   bus.connect();
-  logger.set_publisher(log_publisher);
+  logger.set_writer(log_writer.get());
   for (auto& component : components) {
     for (const auto& timer : component->timers()) {
       Executor* executor = &component->executor();
@@ -162,7 +164,7 @@ void Process::Impl::health_loop() {
       health->process(spec.name);
       health->pid(static_cast<uint32_t>(getpid()));
       component->fill_health(*health, deployment.transport.shared_memory, period_s);
-      health_publisher->publish(health);
+      health_writer->write(health.get());
     }
     lock.lock();
   }
@@ -178,7 +180,7 @@ void Process::Impl::publish_ack(uint64_t step) {
   ack->step(step);
   ack->samples_sent(bus.samples_sent());
   ack->samples_received(bus.samples_received());
-  ack_publisher->publish(ack);
+  ack_writer->write(ack.get());
   acknowledged_step = step;
 }
 
@@ -190,23 +192,34 @@ void Process::Impl::on_tick(const msg::ClockTick& tick) {
 void Process::Impl::clock_loop() {
   uint64_t last_step = 0;
   uint64_t received_at_ack = 0;
+  auto last_ready = std::chrono::steady_clock::now() - kReadyPeriod;
   std::unique_lock<std::mutex> lock(mutex);
   while (running) {
     wake.wait_for(lock, kLockstepPoll, [this] { return !running || !ticks.empty(); });
     if (!running) break;
+    if (ack_writer != nullptr && last_step == 0 && ticks.empty()) {
+      // Ready announcement (step 0): the clock source waits for every process.
+      if (std::chrono::steady_clock::now() - last_ready >= kReadyPeriod) {
+        last_ready = std::chrono::steady_clock::now();
+        lock.unlock();
+        publish_ack(0);
+        lock.lock();
+      }
+      continue;
+    }
     if (!ticks.empty()) {
       const msg::ClockTick tick = ticks.front();
       ticks.pop_front();
       lock.unlock();
       on_tick(tick);
       last_step = tick.step();
-    } else if (ack_publisher != nullptr && last_step > 0 &&
+    } else if (ack_writer != nullptr && last_step > 0 &&
                bus.samples_received() != received_at_ack) {
       lock.unlock();  // samples from other processes arrived after our ack: re-acknowledge
     } else {
       continue;
     }
-    if (ack_publisher != nullptr) {
+    if (ack_writer != nullptr) {
       wait_all_idle();
       received_at_ack = bus.samples_received();
       publish_ack(last_step);
@@ -251,8 +264,11 @@ void Process::stop() {
   if (impl_->clock_thread.joinable()) impl_->clock_thread.join();
   if (impl_->health_thread.joinable()) impl_->health_thread.join();
   for (auto& component : impl_->components) component->stop();
-  impl_->logger.set_publisher(nullptr);
+  impl_->logger.set_writer(nullptr);
   impl_->bus.disconnect();
+  impl_->health_writer.reset();
+  impl_->log_writer.reset();
+  impl_->ack_writer.reset();
 }
 
 void Process::request_stop() {

@@ -1,5 +1,5 @@
 // Log lines of a process: to stderr as "LEVEL [process/component] text", and
-// to the bus as flisp::msg::LogRecord on "flisp/log" once that is connected.
+// to DDS as flisp::msg::LogRecord on "flisp/log" once the writer is set.
 #pragma once
 
 #include <mutex>
@@ -10,12 +10,13 @@
 
 namespace flisp::core::runtime {
 
-class TopicPublisher;
+class DdsWriter;
 
 class ProcessLogger {
  public:
   ProcessLogger(std::string host, std::string process, const Clock& clock);
-  void set_publisher(TopicPublisher* publisher);
+  /// Where LogRecords go (null: stderr only).
+  void set_writer(DdsWriter* writer);
   void log(const std::string& component, LogLevel level, const std::string& text);
 
  private:
@@ -23,7 +24,7 @@ class ProcessLogger {
   std::string process_;
   const Clock& clock_;
   std::mutex mutex_;
-  TopicPublisher* publisher_ = nullptr;
+  DdsWriter* writer_ = nullptr;
   uint32_t seq_ = 0;
 };
 

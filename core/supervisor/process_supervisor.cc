@@ -295,14 +295,16 @@ class Supervision {
   /// Blocks until output, an exit, a stop request or the next deadline.
   void wait_for_events() {
     std::vector<pollfd> fds{{wake_fd_, POLLIN, 0}};
-    std::vector<std::pair<Child*, Stream*>> streams;
+    std::vector<Stream*> streams;
     bool exits_need_polling = false;
-    for (Child& child : children_) {
+    for (Child& child : children_) {  // streams first: fds[1 + i] is streams[i]
       for (Stream* stream : {&child.out, &child.err}) {
         if (stream->fd < 0) continue;
         fds.push_back({stream->fd, POLLIN, 0});
-        streams.emplace_back(&child, stream);
+        streams.push_back(stream);
       }
+    }
+    for (const Child& child : children_) {  // then exits, handled by reap()
       if (child.pid > 0 && child.pidfd >= 0) fds.push_back({child.pidfd, POLLIN, 0});
       if (child.pid > 0 && child.pidfd < 0) exits_need_polling = true;
     }
@@ -327,7 +329,7 @@ class Supervision {
       }
     }
     for (std::size_t i = 0; i < streams.size(); ++i) {
-      if (fds[i + 1].revents != 0) read_stream(*streams[i].second, false);
+      if (fds[i + 1].revents != 0) read_stream(*streams[i], false);
     }
   }
 

@@ -1,17 +1,18 @@
-#include <catch2/catch.hpp>
+#include "core/deployment_check.h"
 
+#include <catch2/catch.hpp>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "core/component_registry.h"
 #include "core/deployment.h"
-#include "core/deployment_check.h"
 #include "core/recording_context.h"
 #include "flisp/msg/imu.h"
 #include "flisp/msg/path.h"
 #include "flisp/msg/point_cloud.h"
 
+using flisp::core::check_deployment;
 using flisp::core::ClockMode;
 using flisp::core::Component;
 using flisp::core::ComponentContext;
@@ -22,9 +23,8 @@ using flisp::core::Deployment;
 using flisp::core::DeploymentCheckReport;
 using flisp::core::MessagePtr;
 using flisp::core::Output;
-using flisp::core::RecordingContext;
-using flisp::core::check_deployment;
 using flisp::core::parse_deployment;
+using flisp::core::RecordingContext;
 using flisp::msg::Imu;
 using flisp::msg::Path;
 using flisp::msg::PointCloud;
@@ -107,10 +107,11 @@ FLISP_REGISTER_COMPONENT("test/duplicate_port", DuplicatePort, "declares one por
 /// A one-process deployment with the given components (YAML list items,
 /// each line indented by 6 spaces) and extra top-level lines.
 Deployment deployment(const std::string& components, const std::string& extra = "") {
-  return parse_deployment("name: check\ndomain_id: 3\nprocesses:\n  - name: main\n"
-                          "    components:\n" +
-                              components + extra,
-                          "check.yaml");
+  return parse_deployment(
+      "name: check\ndomain_id: 3\nprocesses:\n  - name: main\n"
+      "    components:\n" +
+          components + extra,
+      "check.yaml");
 }
 
 std::string problems_of(const DeploymentCheckReport& report) {
@@ -160,8 +161,8 @@ TEST_CASE("recording context: ports carry the remapped topic, type, QoS and hand
 
 TEST_CASE("recording context: timers are recorded and outputs drop messages",
           "[deployment_check]") {
-  const Deployment d = deployment(
-      "      - {name: source, type: test/cloud_source, params: {rate_hz: 4}}\n");
+  const Deployment d =
+      deployment("      - {name: source, type: test/cloud_source, params: {rate_hz: 4}}\n");
   RecordingContext context(d.processes[0].components[0], ClockMode::kReal);
   auto component = ComponentRegistry::find("test/cloud_source")->factory(context);
   REQUIRE(context.ports().size() == 1);
@@ -188,11 +189,11 @@ TEST_CASE("recording context: duplicate names and bad periods are ConfigErrors",
   }
   RecordingContext timers(spec, ClockMode::kReal);
   timers.add_timer("t", 1.0, [] {});
-  CHECK_THROWS_WITH(timers.add_timer("t", 2.0, [] {}), Catch::Contains("timer 't' is declared twice"));
+  CHECK_THROWS_WITH(timers.add_timer("t", 2.0, [] {}),
+                    Catch::Contains("timer 't' is declared twice"));
   CHECK_THROWS_WITH(timers.add_timer("u", 0.0, [] {}), Catch::Contains("must be > 0 and finite"));
-  CHECK_THROWS_WITH(
-      timers.add_output("bad name", flisp::core::type_info<PointCloud>(), {}),
-      Catch::Contains("port name 'bad name' is not a valid topic name"));
+  CHECK_THROWS_WITH(timers.add_output("bad name", flisp::core::type_info<PointCloud>(), {}),
+                    Catch::Contains("port name 'bad name' is not a valid topic name"));
 }
 
 // ---- check_deployment ------------------------------------------------------------
@@ -221,11 +222,11 @@ TEST_CASE("check: an unregistered type lists the registered ones", "[deployment_
 }
 
 TEST_CASE("check: parameter errors are reported where they were written", "[deployment_check]") {
-  const DeploymentCheckReport report = check_deployment(deployment(
-      "      - name: source\n"
-      "        type: test/cloud_source\n"
-      "        params: {rate_hz: 0, rate: 3}\n" +
-      kSink));
+  const DeploymentCheckReport report =
+      check_deployment(deployment("      - name: source\n"
+                                  "        type: test/cloud_source\n"
+                                  "        params: {rate_hz: 0, rate: 3}\n" +
+                                  kSink));
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].to_string() ==
         "check.yaml:8:18: component 'source' (test/cloud_source): parameter 'rate_hz' = 0: "
@@ -246,14 +247,14 @@ TEST_CASE("check: a throwing constructor is reported at the component", "[deploy
 }
 
 TEST_CASE("check: remap and qos keys must name ports", "[deployment_check]") {
-  const DeploymentCheckReport report = check_deployment(deployment(
-      "      - name: source\n"
-      "        type: test/cloud_source\n"
-      "        remap: {clod: points}\n"
-      "        qos:\n"
-      "          cloud: {when_busy: queue}\n"
-      "          cluod: {depth: 2}\n" +
-      kSink));
+  const DeploymentCheckReport report =
+      check_deployment(deployment("      - name: source\n"
+                                  "        type: test/cloud_source\n"
+                                  "        remap: {clod: points}\n"
+                                  "        qos:\n"
+                                  "          cloud: {when_busy: queue}\n"
+                                  "          cluod: {depth: 2}\n" +
+                                  kSink));
   INFO(problems_of(report));
   REQUIRE(report.problems.size() == 3);
   CHECK(report.problems[0].to_string() ==
@@ -278,16 +279,16 @@ TEST_CASE("check: an input needs a publisher or an external topic", "[deployment
 
   CHECK(check_deployment(deployment(imu, "external_topics: [imu]\n")).ok());
 
-  const DeploymentCheckReport misnamed = check_deployment(deployment(
-      kSource + "      - {name: sink, type: test/cloud_sink, remap: {cloud: lidar}}\n"));
+  const DeploymentCheckReport misnamed = check_deployment(
+      deployment(kSource + "      - {name: sink, type: test/cloud_sink, remap: {cloud: lidar}}\n"));
   REQUIRE(misnamed.problems.size() == 1);
   CHECK_THAT(misnamed.problems[0].message,
              Catch::EndsWith("(topics of that type: 'cloud' from component 'source')"));
 }
 
 TEST_CASE("check: two outputs on one topic are reported", "[deployment_check]") {
-  const DeploymentCheckReport report = check_deployment(deployment(
-      kSource + "      - {name: source2, type: test/cloud_source}\n" + kSink));
+  const DeploymentCheckReport report = check_deployment(
+      deployment(kSource + "      - {name: source2, type: test/cloud_source}\n" + kSink));
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].to_string() ==
         "check.yaml:7:9: topic 'cloud' is published by two outputs: output 'cloud' of component "
@@ -295,15 +296,13 @@ TEST_CASE("check: two outputs on one topic are reported", "[deployment_check]") 
         "'source2' (test/cloud_source); remap one of them");
 }
 
-TEST_CASE("check: a type mismatch names both components, ports and types",
-          "[deployment_check]") {
+TEST_CASE("check: a type mismatch names both components, ports and types", "[deployment_check]") {
   const DeploymentCheckReport report = check_deployment(deployment(
       "      - {name: planner, type: test/path_source, remap: {path: cloud}}\n" + kSink));
   REQUIRE(report.problems.size() == 1);
   const std::string& message = report.problems[0].message;
-  CHECK_THAT(message,
-             Catch::StartsWith("topic 'cloud': output 'path' of component 'planner' "
-                               "(test/path_source) publishes flisp::msg::Path#"));
+  CHECK_THAT(message, Catch::StartsWith("topic 'cloud': output 'path' of component 'planner' "
+                                        "(test/path_source) publishes flisp::msg::Path#"));
   CHECK_THAT(message, Catch::Contains(" but input 'cloud' of component 'sink' (test/cloud_sink) "
                                       "expects flisp::msg::PointCloud#"));
   CHECK(report.problems[0].where.line == 7);
@@ -312,7 +311,8 @@ TEST_CASE("check: a type mismatch names both components, ports and types",
 TEST_CASE("check: QoS that DDS cannot match is reported", "[deployment_check]") {
   const DeploymentCheckReport report = check_deployment(deployment(
       "      - {name: source, type: test/cloud_source, qos: {cloud: {reliability: best_effort}}}\n"
-      "      - {name: sink, type: test/cloud_sink, qos: {cloud: {durability: transient_local}}}\n"));
+      "      - {name: sink, type: test/cloud_sink, qos: {cloud: {durability: "
+      "transient_local}}}\n"));
   INFO(problems_of(report));
   REQUIRE(report.problems.size() == 2);
   CHECK_THAT(report.problems[0].message,
@@ -323,8 +323,8 @@ TEST_CASE("check: QoS that DDS cannot match is reported", "[deployment_check]") 
 }
 
 TEST_CASE("check: unfed inputs are not reported when a component failed", "[deployment_check]") {
-  const DeploymentCheckReport report = check_deployment(
-      deployment("      - {name: source, type: test/cloud_source, params: {rate_hz: -1}}\n" + kSink));
+  const DeploymentCheckReport report = check_deployment(deployment(
+      "      - {name: source, type: test/cloud_source, params: {rate_hz: -1}}\n" + kSink));
   REQUIRE(report.problems.size() == 1);
   CHECK_THAT(report.problems[0].message, Catch::Contains("parameter 'rate_hz' = -1"));
   CHECK_THAT(report.brief_report(),

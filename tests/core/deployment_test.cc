@@ -1,18 +1,17 @@
-#include <catch2/catch.hpp>
-
-#include <string>
-
 #include "core/deployment.h"
+
+#include <catch2/catch.hpp>
+#include <string>
 
 using flisp::core::ClockMode;
 using flisp::core::ConfigError;
 using flisp::core::Deployment;
 using flisp::core::Durability;
+using flisp::core::load_deployment;
+using flisp::core::parse_deployment;
 using flisp::core::QoS;
 using flisp::core::Reliability;
 using flisp::core::WhenBusy;
-using flisp::core::load_deployment;
-using flisp::core::parse_deployment;
 
 namespace {
 
@@ -135,6 +134,19 @@ TEST_CASE("deployment: defaults", "[deployment]") {
   CHECK(d.external_topics.empty());
 }
 
+TEST_CASE("deployment: an optional key without a value is empty", "[deployment]") {
+  const Deployment d = parse_deployment(std::string(kMinimal) +
+                                            "        params:\n        remap:\n        qos:\n"
+                                            "transport:\nclock:\nexternal_topics:\n",
+                                        "demo.yaml");
+  CHECK(d.transport.udp);
+  CHECK(d.clock.mode == ClockMode::kReal);
+  CHECK(d.processes[0].components[0].remap.empty());
+  CHECK(d.external_topics.empty());
+  CHECK_THAT(error_of("name: d\ndomain_id: 1\nprocesses:\n  - name: p\n    components:\n      -\n"),
+             Catch::Contains("processes[0].components[0]: missing required key 'name'"));
+}
+
 TEST_CASE("deployment: QoS overrides set only what they name", "[deployment]") {
   flisp::core::QoSOverride override_depth;
   override_depth.depth = 8;
@@ -148,8 +160,7 @@ TEST_CASE("deployment: QoS overrides set only what they name", "[deployment]") {
         "reliability=best_effort durability=volatile depth=8 when_busy=keep_latest");
 }
 
-TEST_CASE("deployment: a bad QoS value names the path, the value and the choices",
-          "[deployment]") {
+TEST_CASE("deployment: a bad QoS value names the path, the value and the choices", "[deployment]") {
   CHECK(error_of(with_component_line("qos: {cloud: {reliability: fast}}")) ==
         "demo.yaml:8:36: processes[0].components[0].qos.cloud.reliability: 'fast' is not one "
         "of {reliable, best_effort}");
@@ -183,10 +194,10 @@ TEST_CASE("deployment: unknown keys are rejected everywhere with the allowed key
 }
 
 TEST_CASE("deployment: required keys", "[deployment]") {
-  CHECK(error_of("domain_id: 1\nprocesses: []\n") ==
-        "demo.yaml:1:1: missing required key 'name'");
+  CHECK(error_of("domain_id: 1\nprocesses: []\n") == "demo.yaml:1:1: missing required key 'name'");
   CHECK_THAT(error_of("name: ''\ndomain_id: 1\n"), Catch::Contains("name: must not be empty"));
-  CHECK_THAT(error_of("name: d\nprocesses: []\n"), Catch::Contains("missing required key 'domain_id'"));
+  CHECK_THAT(error_of("name: d\nprocesses: []\n"),
+             Catch::Contains("missing required key 'domain_id'"));
   CHECK_THAT(error_of("name: d\ndomain_id: 1\nprocesses: []\n"),
              Catch::Contains("demo.yaml:3:12: processes: must list at least one process"));
   CHECK_THAT(error_of("name: d\ndomain_id: 1\nprocesses: [{name: p, components: []}]\n"),
@@ -204,7 +215,8 @@ TEST_CASE("deployment: domain ids stay within Fast DDS' port range", "[deploymen
         "demo.yaml:2:12: domain_id: '233' is not an integer in [0, 232]");
   CHECK_THAT(error_of(head + "-1" + tail), Catch::Contains("'-1' is not an integer in [0, 232]"));
   CHECK_THAT(error_of(head + "seven" + tail), Catch::Contains("'seven' is not an integer"));
-  CHECK_THAT(error_of(head + "[1]" + tail), Catch::Contains("domain_id: expected an integer in [0, 232], got a list"));
+  CHECK_THAT(error_of(head + "[1]" + tail),
+             Catch::Contains("domain_id: expected an integer in [0, 232], got a list"));
 }
 
 TEST_CASE("deployment: transport values are checked", "[deployment]") {
@@ -240,7 +252,8 @@ TEST_CASE("deployment: names and topics are checked", "[deployment]") {
              Catch::Contains("processes[0].name: 'my proc' is not a valid name (letters, digits, "
                              "'_', '-')"));
   CHECK_THAT(
-      error_of("name: d\ndomain_id: 1\nprocesses: [{name: p, components: [{name: a-b, type: t}]}]\n"),
+      error_of(
+          "name: d\ndomain_id: 1\nprocesses: [{name: p, components: [{name: a-b, type: t}]}]\n"),
       Catch::Contains("processes[0].components[0].name: 'a-b' is not a valid name (letters, "
                       "digits, '_')"));
   CHECK(flisp::core::is_valid_topic_name("a/b_c/D9"));
@@ -277,7 +290,8 @@ processes:
 }
 
 TEST_CASE("deployment: processes name their host when there are several", "[deployment]") {
-  const std::string hosts = "hosts: [{name: ugv, address: 1.1.1.1}, {name: uav, address: 1.1.1.2}]\n";
+  const std::string hosts =
+      "hosts: [{name: ugv, address: 1.1.1.1}, {name: uav, address: 1.1.1.2}]\n";
   CHECK_THAT(error_of(std::string(kMinimal) + hosts),
              Catch::Contains("demo.yaml:4:5: processes[0]: missing required key 'host' (the "
                              "deployment has 2 hosts: ugv, uav)"));
@@ -316,6 +330,11 @@ TEST_CASE("deployment: duplicate keys and syntax errors are located", "[deployme
     CHECK(e.where().line >= 2);
     CHECK_THAT(e.message(), Catch::StartsWith("YAML syntax error: "));
   }
+}
+
+TEST_CASE("deployment: a directory is not a deployment file", "[deployment]") {
+  CHECK_THROWS_WITH(load_deployment("/tmp"),
+                    "/tmp: cannot read the deployment file (it is a directory)");
 }
 
 TEST_CASE("deployment: a missing file is an error naming the path", "[deployment]") {

@@ -272,6 +272,8 @@ TEST_CASE("errors name line, column and what was expected", "[introspection][idl
   CHECK(parse_error("struct S { unsigned x; };") == "idl:1:21: expected 'short' or 'long' after 'unsigned', found 'x'");
   CHECK(parse_error("@extensibility(SOMETIMES) struct S { long x; };") ==
         "idl:1:1: unknown extensibility 'SOMETIMES' (expected FINAL, APPENDABLE or MUTABLE)");
+  CHECK(parse_error("module a { module b { struct S { long x; };") ==
+        "idl:1:44: expected '}' closing module 'a::b', found the end of the text");
   CHECK(parse_error("struct S { long module; };") == "idl:1:17: expected a member name, found 'module'");
 }
 

@@ -1,17 +1,17 @@
-#include <catch2/catch.hpp>
+#include "core/parameters.h"
 
+#include <catch2/catch.hpp>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "core/parameter_tree.h"
-#include "core/parameters.h"
 
 using flisp::core::ConfigError;
+using flisp::core::describe_parameters;
 using flisp::core::ParameterDescription;
 using flisp::core::ParameterTree;
-using flisp::core::describe_parameters;
 using flisp::core::read_parameters;
 
 namespace {
@@ -113,7 +113,8 @@ TEST_CASE("parameters: the error names file, line, column, component, field, val
 }
 
 TEST_CASE("parameters: wrong types are rejected", "[parameters]") {
-  CHECK_THAT(error_of("rate_hz: abc"), Catch::Contains("parameter 'rate_hz' = abc: expected a number"));
+  CHECK_THAT(error_of("rate_hz: abc"),
+             Catch::Contains("parameter 'rate_hz' = abc: expected a number"));
   CHECK_THAT(error_of("points: -3"),
              Catch::Contains("parameter 'points' = -3: expected an unsigned integer in "
                              "[0, 4294967295]"));
@@ -153,7 +154,8 @@ TEST_CASE("parameters: constraints", "[parameters]") {
   CHECK_THAT(error_of("weights: [0.5, 2, 3]"),
              Catch::Contains("element 1 (2) must be in [0, 1] (and 1 more elements)"));
   CHECK_THAT(error_of("weights: [0.5]"), Catch::Contains("must have exactly 2 elements, not 1"));
-  CHECK_THAT(error_of("channels: []"), Catch::Contains("parameter 'channels' = []: must not be empty"));
+  CHECK_THAT(error_of("channels: []"),
+             Catch::Contains("parameter 'channels' = []: must not be empty"));
   CHECK_THAT(error_of<WindowParams>("min_m: 0"),
              Catch::Contains("parameter 'min_m' = 0: must be > 0"));
 }
