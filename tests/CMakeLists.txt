@@ -12,3 +12,4 @@ endforeach()
 
 add_subdirectory(support)
 add_subdirectory(integration)
+add_subdirectory(interop)

@@ -40,6 +40,9 @@ struct TopicOptions {
   bool full = false;         // echo: every array element, bytes as numbers
 };
 
+// echo/hz: how long to wait for a writer of the topic to be discovered.
+constexpr std::chrono::milliseconds kWriterWait(10000);
+
 const char* kUsage =
     "usage: flisp topic list [options]\n"
     "       flisp topic echo TOPIC [--count N] [--json] [--full] [options]\n"
@@ -48,7 +51,8 @@ const char* kUsage =
     "options:\n"
     "  --deployment FILE  use its DDS domain and transport settings\n"
     "  --domain N         DDS domain id (default: $FLISP_DOMAIN_ID, else 0)\n"
-    "  --settle S         seconds to wait for discovery (default 1.5)\n"
+    "  --settle S         list/info: seconds to wait for discovery (default 1.5);\n"
+    "                     echo/hz wait up to 10 s for a writer of the topic\n"
     "  --duration S       echo/hz: stop after S seconds (default: at Ctrl-C)\n";
 
 uint32_t parse_domain(const std::string& text) {
@@ -298,7 +302,13 @@ int topic_command(const Args& args) {
   // Signals are blocked before the DDS threads start, so they inherit the mask.
   StopWhen stop(options.duration_s);
   TopicInspector inspector(options.domain_id, options.transport);
-  inspector.discover(std::chrono::milliseconds(static_cast<int64_t>(options.settle_s * 1000)));
+  const std::chrono::milliseconds settle(static_cast<int64_t>(options.settle_s * 1000));
+  if (options.verb == "echo" || options.verb == "hz") {
+    // Wait for what we need rather than for a fixed time.
+    inspector.wait_for_writer(options.topic, std::max(settle, kWriterWait));
+  } else {
+    inspector.discover(settle);
+  }
   if (options.verb == "list") return list(inspector);
   if (options.verb == "info") return info(inspector, options);
   if (options.verb == "echo") return echo(inspector, options, stop);

@@ -45,7 +45,7 @@ class PcdCloudSource : public core::Component {
     msg::PointCloud cloud = cloud::make_xyzi_cloud(points.height, points.width);
     for (uint32_t row = 0; row < points.height; ++row) {
       for (uint32_t col = 0; col < points.width; ++col) {
-        const auto& pt = points.at(col, row);
+        const auto& pt = points[static_cast<std::size_t>(row) * points.width + col];
         cloud::set_xyzi(cloud, row, col, pt.x, pt.y, pt.z, pt.intensity);
       }
     }

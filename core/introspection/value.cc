@@ -6,18 +6,18 @@
 
 namespace flisp::introspection {
 
-Value Value::from_bool(bool value) { return Value(Data(std::in_place_index<0>, value)); }
-Value Value::from_int(std::int64_t value) { return Value(Data(std::in_place_index<1>, value)); }
-Value Value::from_uint(std::uint64_t value) { return Value(Data(std::in_place_index<2>, value)); }
-Value Value::from_double(double value) { return Value(Float{value, false}); }
-Value Value::from_float(float value) { return Value(Float{value, true}); }
-Value Value::from_string(std::string value) { return Value(Data(std::in_place_index<4>, std::move(value))); }
+Value Value::from_bool(bool value) { return make<Kind::kBool>(value); }
+Value Value::from_int(std::int64_t value) { return make<Kind::kInt>(value); }
+Value Value::from_uint(std::uint64_t value) { return make<Kind::kUint>(value); }
+Value Value::from_double(double value) { return make<Kind::kFloat>(Float{value, false}); }
+Value Value::from_float(float value) { return make<Kind::kFloat>(Float{value, true}); }
+Value Value::from_string(std::string value) { return make<Kind::kString>(std::move(value)); }
 Value Value::from_enum(std::string enumerator, std::uint32_t number) {
-  return Value(Enum{std::move(enumerator), number});
+  return make<Kind::kEnum>(Enum{std::move(enumerator), number});
 }
-Value Value::from_bytes(std::vector<std::uint8_t> bytes) { return Value(std::move(bytes)); }
-Value Value::from_array(std::vector<Value> elements) { return Value(std::move(elements)); }
-Value Value::from_struct(std::vector<Field> fields) { return Value(std::move(fields)); }
+Value Value::from_bytes(std::vector<std::uint8_t> bytes) { return make<Kind::kBytes>(std::move(bytes)); }
+Value Value::from_array(std::vector<Value> elements) { return make<Kind::kArray>(std::move(elements)); }
+Value Value::from_struct(std::vector<Field> fields) { return make<Kind::kStruct>(std::move(fields)); }
 
 const char* kind_name(Value::Kind kind) {
   switch (kind) {

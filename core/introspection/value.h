@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -89,7 +90,13 @@ class Value {
   using Data = std::variant<bool, std::int64_t, std::uint64_t, Float, std::string, Enum,
                             std::vector<std::uint8_t>, std::vector<Value>, std::vector<Field>>;
 
-  explicit Value(Data data) : data_(std::move(data)) {}
+  /// Builds the alternative of `kind` in place.
+  template <Kind kind, class T>
+  static Value make(T&& value) {
+    return Value(std::in_place_index<static_cast<std::size_t>(kind)>, std::forward<T>(value));
+  }
+  template <std::size_t index, class T>
+  Value(std::in_place_index_t<index> tag, T&& value) : data_(tag, std::forward<T>(value)) {}
   [[noreturn]] void wrong_kind(const char* wanted) const;
 
   Data data_;

@@ -32,7 +32,14 @@ ComponentHost::ComponentHost(
     throw ConfigError(spec.where, "component '" + spec.name + "': unknown type '" + spec.type +
                                       "'; registered types: " + known);
   }
-  component_ = entry->factory(*this);
+  try {
+    component_ = entry->factory(*this);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw ConfigError(spec.where, "component '" + spec.name + "' (" + spec.type +
+                                      ") failed to load: " + error.what());
+  }
 }
 
 ComponentHost::~ComponentHost() {

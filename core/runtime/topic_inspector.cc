@@ -72,6 +72,16 @@ std::vector<msg::ComponentHealth> TopicInspector::health() const {
   return result;
 }
 
+bool TopicInspector::wait_for_writer(const std::string& topic_name,
+                                     std::chrono::milliseconds timeout) const {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (topic(topic_name).writers.empty()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 TopicInspector::Subscription TopicInspector::subscribe(
     const std::string& topic_name, std::function<void(SerializedSample&&)> on_sample) {
   const TopicSummary summary = topic(topic_name);

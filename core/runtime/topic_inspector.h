@@ -41,6 +41,9 @@ class TopicInspector {
   /// Latest health of every component, gathered since construction.
   std::vector<msg::ComponentHealth> health() const;
 
+  /// Waits until a writer on `topic` is discovered; false on timeout.
+  bool wait_for_writer(const std::string& topic, std::chrono::milliseconds timeout) const;
+
   /// Subscribes to `topic` as its writers advertise it (type and IDL from
   /// discovery); throws std::runtime_error when no writer is known or writers
   /// disagree on the type. `on_sample` runs on a DDS thread.

@@ -7,3 +7,6 @@ foreach(test_source ${integration_tests})
     LIBS flisp_runtime flisp_test_support LABELS integration TIMEOUT 600)
   add_dependencies(integration_${test_name} flisp)
 endforeach()
+# The swap test writes its PCD file with PCL, the independent implementation.
+target_link_libraries(integration_component_swap_test PRIVATE ${PCL_LIBRARIES})
+target_include_directories(integration_component_swap_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
