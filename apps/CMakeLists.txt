@@ -3,5 +3,5 @@ file(GLOB flisp_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flisp/*.cc
 add_executable(flisp ${flisp_sources})
 target_include_directories(flisp PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(flisp PRIVATE ${FLISP_WARNINGS})
-target_link_libraries(flisp PRIVATE flisp_runtime flisp_introspection flisp_supervisor)
+target_link_libraries(flisp PRIVATE flisp_runtime flisp_introspection flisp_supervisor flisp_bench)
 flisp_link_components(flisp)

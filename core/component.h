@@ -68,6 +68,8 @@ class ComponentContext {
                          ErasedHandler handler) = 0;
   virtual void add_timer(const std::string& name, double period_s,
                          std::function<void()> handler) = 0;
+  /// The component's parameter declarations, for `flisp component describe`.
+  virtual void parameters_declared(const std::vector<ParameterDescription>& /*parameters*/) {}
 };
 
 namespace detail {
@@ -113,8 +115,15 @@ class Component {
  protected:
   template <class P>
   P declare_parameters() {
+    std::vector<ParameterDescription> descriptions;
+    struct Report {  // reports the declarations whether or not reading throws
+      ComponentContext& context;
+      std::vector<ParameterDescription>& descriptions;
+      ~Report() { context.parameters_declared(descriptions); }
+    } report{context_, descriptions};
     return read_parameters<P>(context_.parameters(),
-                              "component '" + name() + "' (" + context_.type_name() + ")");
+                              "component '" + name() + "' (" + context_.type_name() + ")",
+                              &descriptions);
   }
 
   template <class T>

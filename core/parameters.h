@@ -120,11 +120,14 @@ std::string call_validate(const P&, long) {
 }  // namespace detail
 
 /// Reads and validates P from `tree`; throws ConfigError on any problem.
+/// `descriptions`, when given, receives the declared fields (even on error).
 template <class P>
-P read_parameters(const ParameterTree* tree, const std::string& component_label) {
+P read_parameters(const ParameterTree* tree, const std::string& component_label,
+                  std::vector<ParameterDescription>* descriptions = nullptr) {
   P params;
   ParameterDeclaration declaration(tree, component_label);
   params.declare(declaration);
+  if (descriptions != nullptr) *descriptions = declaration.descriptions();
   const std::string problem = detail::call_validate(params, 0);
   if (!problem.empty()) declaration.add_error("", problem);
   declaration.finish();

@@ -43,6 +43,7 @@ struct RecordingContext::Impl {
   DroppingOutput output;  // shared by every output port
   std::vector<DeclaredPort> ports;
   std::vector<DeclaredTimer> timers;
+  std::vector<ParameterDescription> parameters;
 
   [[noreturn]] void fail(const std::string& message) const {
     throw ConfigError(spec.where, "component '" + spec.name + "' (" + spec.type + "): " + message);
@@ -65,7 +66,7 @@ struct RecordingContext::Impl {
 };
 
 RecordingContext::RecordingContext(const ComponentSpec& spec, ClockMode clock_mode)
-    : impl_(new Impl{spec, StderrLogger(spec.name), ZeroClock(clock_mode), {}, {}, {}}) {}
+    : impl_(new Impl{spec, StderrLogger(spec.name), ZeroClock(clock_mode), {}, {}, {}, {}}) {}
 
 RecordingContext::~RecordingContext() = default;
 
@@ -110,5 +111,17 @@ const DeclaredPort* RecordingContext::find_port(const std::string& port) const {
 const std::vector<DeclaredTimer>& RecordingContext::timers() const { return impl_->timers; }
 
 const ComponentSpec& RecordingContext::spec() const { return impl_->spec; }
+
+}  // namespace flisp::core
+
+namespace flisp::core {
+
+void RecordingContext::parameters_declared(const std::vector<ParameterDescription>& parameters) {
+  impl_->parameters = parameters;
+}
+
+const std::vector<ParameterDescription>& RecordingContext::parameters_described() const {
+  return impl_->parameters;
+}
 
 }  // namespace flisp::core

@@ -60,6 +60,9 @@ class RecordingContext : public ComponentContext {
   /// The port named `port`, or null.
   const DeclaredPort* find_port(const std::string& port) const;
   const std::vector<DeclaredTimer>& timers() const;
+  void parameters_declared(const std::vector<ParameterDescription>& parameters) override;
+  /// The parameters the component declared, with defaults and constraints.
+  const std::vector<ParameterDescription>& parameters_described() const;
   const ComponentSpec& spec() const;
 
  private:

@@ -29,14 +29,22 @@ int describe_type(const std::string& type_name) {
   spec.name = "describe";
   spec.type = type_name;
   core::RecordingContext context(spec, core::ClockMode::kReal);
+  std::cout << type_name << ": " << entry->description << "\n";
   try {
     entry->factory(context);
   } catch (const std::exception& error) {
-    std::cout << type_name << ": " << entry->description << "\n(cannot construct with default "
-              << "parameters, so ports are not listed: " << error.what() << ")\n";
-    return kExitOk;
+    // E.g. a required file parameter: the declarations made so far still show.
+    std::cout << "(with default parameters it does not load, so its ports are not known: "
+              << error.what() << ")\n";
   }
-  std::cout << type_name << ": " << entry->description << "\n\nports:\n";
+  if (!context.parameters_described().empty()) std::cout << "\nparameters:\n";
+  for (const core::ParameterDescription& p : context.parameters_described()) {
+    std::cout << "  " << std::left << std::setw(22) << p.name << std::setw(10) << p.type
+              << " default " << (p.default_value.empty() ? "''" : p.default_value)
+              << (p.constraint.empty() ? "" : ", " + p.constraint) << "\n      " << p.description
+              << "\n";
+  }
+  std::cout << "\nports:\n";
   for (const core::DeclaredPort& port : context.ports()) {
     std::cout << "  " << (port.is_input ? "input  " : "output ") << std::left << std::setw(20)
               << port.port << port.type->idl_name << "  (" << core::to_string(port.qos) << ")\n";

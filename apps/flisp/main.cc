@@ -20,6 +20,7 @@ const Subcommand kSubcommands[] = {
     {"launch", flisp::apps::launch_command, "start and supervise the processes of a deployment"},
     {"topic", flisp::apps::topic_command, "list, echo, hz, info: inspect live topics"},
     {"component", flisp::apps::component_command, "list, describe: registered component types"},
+    {"bench", flisp::apps::bench_command, "transport: framework benchmarks"},
 };
 
 void print_usage() {

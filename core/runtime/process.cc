@@ -106,8 +106,11 @@ void Process::Impl::build() {
                        static_cast<uint32_t>(std::max<std::size_t>(1, components.size())),
                        WhenBusy::kQueue};
   health_writer = dds.create_writer(kHealthTopic, type_info<msg::ComponentHealth>(), health_qos);
+  // Transient-local like ROS 2's /rosout: a monitor or recorder that joins
+  // late still gets the recent lines (start-up errors above all).
   log_writer = dds.create_writer(kLogTopic, type_info<msg::LogRecord>(),
-                                 {Reliability::kReliable, Durability::kVolatile, 64, WhenBusy::kQueue});
+                                 {Reliability::kReliable, Durability::kTransientLocal, 100,
+                                  WhenBusy::kQueue});
   if (deployment.clock.mode != ClockMode::kReal) {
     bus.add_subscriber(deployment.clock.topic, type_info<msg::ClockTick>(),
                        {Reliability::kReliable, Durability::kTransientLocal, 64, WhenBusy::kQueue},

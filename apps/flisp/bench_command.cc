@@ -1,0 +1,111 @@
+// flisp bench transport [--quick] [--messages N] [--domain N] [--json FILE]:
+// framework benchmarks (tests/bench/). Internal: `--role sink|raw-sink` runs
+// the benchmark's child process.
+#include <atomic>
+#include <cstdlib>
+#include <iostream>
+
+#include "apps/flisp/commands.h"
+#include "apps/flisp/signals.h"
+#include "tests/bench/transport_bench.h"
+
+namespace flisp::apps {
+
+namespace {
+
+const char* kUsage =
+    "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--json FILE]\n"
+    "benchmarks:\n"
+    "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
+    "              the highest sustainable rate: component to component in one process,\n"
+    "              process to process through the framework, and raw Fast DDS with the\n"
+    "              framework's settings (baseline). Prints a Markdown table and PASS/MISS\n"
+    "              per target; exits 0 when the run completed, whatever the targets.\n"
+    "options:\n"
+    "  --quick       short run for CI (< 30 s): 10 messages a step, coarse rate ladder\n"
+    "  --messages N  messages per fixed-rate step (default 200, quick 10)\n"
+    "  --domain N    DDS domain of the benchmark (default 90)\n"
+    "  --json FILE   also write the results as JSON\n";
+
+bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
+  char* end = nullptr;
+  const unsigned long long parsed = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0' || parsed > max) return false;
+  value = parsed;
+  return true;
+}
+
+}  // namespace
+
+int bench_command(const Args& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    (args.empty() ? std::cerr : std::cout) << kUsage;
+    return args.empty() ? kExitUsage : kExitOk;
+  }
+  if (args[0] != "transport") {
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport\n\n" << kUsage;
+    return kExitUsage;
+  }
+  bench::TransportBenchOptions options;
+  std::string role;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    const bool has_value = i + 1 < args.size();
+    uint64_t number = 0;
+    if (arg == "--help" || arg == "-h") {
+      std::cout << kUsage;
+      return kExitOk;
+    } else if (arg == "--quick") {
+      options.quick = true;
+    } else if (arg == "--messages" && has_value) {
+      if (!parse_number(args[++i], 1'000'000, number) || number < 2) {
+        std::cerr << "flisp bench: --messages '" << args[i] << "' must be an integer 2..1000000\n";
+        return kExitUsage;
+      }
+      options.messages = number;
+    } else if (arg == "--domain" && has_value) {
+      if (!parse_number(args[++i], 232, number)) {
+        std::cerr << "flisp bench: --domain '" << args[i] << "' must be an integer 0..232\n";
+        return kExitUsage;
+      }
+      options.domain_id = static_cast<uint32_t>(number);
+    } else if (arg == "--json" && has_value) {
+      options.json_file = args[++i];
+    } else if (arg == "--role" && has_value) {
+      role = args[++i];
+    } else {
+      std::cerr << "flisp bench: unexpected argument '" << arg << "'\n\n" << kUsage;
+      return kExitUsage;
+    }
+  }
+
+  StopSignals signals;  // before any thread starts, so all threads inherit the mask
+  std::atomic<bool> stop{false};
+  signals.on_signal([&stop](int) { stop = true; });
+  const auto cancelled = [&stop] { return stop.load(); };
+
+  if (role == "sink" || role == "raw-sink") {
+    return bench::run_transport_sink(
+        role == "sink" ? bench::SinkKind::kFramework : bench::SinkKind::kRawDds, options.domain_id,
+        cancelled);
+  }
+  if (!role.empty()) {
+    std::cerr << "flisp bench: unknown --role '" << role << "' (sink, raw-sink)\n";
+    return kExitUsage;
+  }
+  options.self_command = {"/proc/self/exe", "bench", "transport"};
+  options.cancelled = cancelled;
+  try {
+    bench::run_transport_bench(options, std::cout);
+  } catch (const std::exception& error) {
+    std::cout.flush();
+    if (stop) {
+      std::cerr << "flisp bench: interrupted\n";
+      return 128 + 2;
+    }
+    throw;
+  }
+  return kExitOk;
+}
+
+}  // namespace flisp::apps
