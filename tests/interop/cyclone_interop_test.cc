@@ -26,7 +26,7 @@
 
 namespace {
 
-namespace dds = eprosima::fastdds::dds;
+namespace fdds = eprosima::fastdds::dds;
 using flisp::core::QoS;
 using flisp::core::TypeInfo;
 using namespace std::chrono_literals;
@@ -108,47 +108,47 @@ class FastDdsSide {
     transport.interfaces = {"127.0.0.1"};
     transport.peers = {"127.0.0.1"};
     transport.multicast_discovery = false;
-    participant_ = dds::DomainParticipantFactory::get_instance()->create_participant(
+    participant_ = fdds::DomainParticipantFactory::get_instance()->create_participant(
         INTEROP_DOMAIN_ID,
         flisp::core::runtime::participant_qos(
             transport, "interop_fastdds_writer",
             flisp::core::runtime::participant_user_data("localhost", "interop_cyclone", getpid())));
     REQUIRE(participant_ != nullptr);
-    publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+    publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
     REQUIRE(publisher_ != nullptr);
   }
   ~FastDdsSide() {
     participant_->delete_contained_entities();
-    dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }
   FastDdsSide(const FastDdsSide&) = delete;
   FastDdsSide& operator=(const FastDdsSide&) = delete;
 
-  dds::DataWriter* writer(const TypeInfo& type, const char* topic_name, uint32_t depth) {
-    dds::TypeSupport support(type.make_type_support());
+  fdds::DataWriter* writer(const TypeInfo& type, const char* topic_name, uint32_t depth) {
+    fdds::TypeSupport support(type.make_type_support());
     // No TypeObject/TypeInformation: Cyclone 0.10 rejects Fast DDS 2.9's.
     support->auto_fill_type_information(false);
     support->auto_fill_type_object(false);
     REQUIRE(support.register_type(participant_) == ReturnCode_t::RETCODE_OK);
-    dds::Topic* topic =
-        participant_->create_topic(topic_name, type.dds_type_name, dds::TOPIC_QOS_DEFAULT);
+    fdds::Topic* topic =
+        participant_->create_topic(topic_name, type.dds_type_name, fdds::TOPIC_QOS_DEFAULT);
     REQUIRE(topic != nullptr);
     QoS qos;
     qos.depth = depth;  // RELIABLE, VOLATILE; every sample stays until acknowledged
     const std::string idl(type.idl_text);
-    dds::DataWriter* writer = publisher_->create_datawriter(
+    fdds::DataWriter* writer = publisher_->create_datawriter(
         topic, flisp::core::runtime::writer_qos(qos, std::vector<uint8_t>(idl.begin(), idl.end())));
     REQUIRE(writer != nullptr);
     return writer;
   }
 
  private:
-  dds::DomainParticipant* participant_ = nullptr;
-  dds::Publisher* publisher_ = nullptr;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
 };
 
-bool matched(dds::DataWriter* writer) {
-  dds::PublicationMatchedStatus status;
+bool matched(fdds::DataWriter* writer) {
+  fdds::PublicationMatchedStatus status;
   return writer->get_publication_matched_status(status) == ReturnCode_t::RETCODE_OK &&
          status.current_count > 0;
 }
@@ -166,8 +166,8 @@ TEST_CASE("a Cyclone DDS reader reads our Imu and 1 MiB PointCloud from Fast DDS
 
   {
     FastDdsSide fast_dds;
-    dds::DataWriter* imu_writer = fast_dds.writer(imu_type, INTEROP_IMU_TOPIC, INTEROP_IMU_COUNT);
-    dds::DataWriter* cloud_writer =
+    fdds::DataWriter* imu_writer = fast_dds.writer(imu_type, INTEROP_IMU_TOPIC, INTEROP_IMU_COUNT);
+    fdds::DataWriter* cloud_writer =
         fast_dds.writer(cloud_type, INTEROP_CLOUD_TOPIC, INTEROP_CLOUD_COUNT);
 
     // Both directions must be matched before writing VOLATILE samples: the
