@@ -1,4 +1,4 @@
-// flisp bench transport [--quick] [--messages N] [--domain N] [--json FILE]:
+// flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]:
 // framework benchmarks (tests/bench/). Internal: `--role sink|raw-sink` runs
 // the benchmark's child process.
 #include <atomic>
@@ -14,7 +14,7 @@ namespace flisp::apps {
 namespace {
 
 const char* kUsage =
-    "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--json FILE]\n"
+    "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -25,6 +25,7 @@ const char* kUsage =
     "  --quick       short run for CI (< 30 s): 10 messages a step, coarse rate ladder\n"
     "  --messages N  messages per fixed-rate step (default 200, quick 10)\n"
     "  --domain N    DDS domain of the benchmark (default 90)\n"
+    "  --depth N     history and input-queue depth of the measured port, all cases (default 4)\n"
     "  --json FILE   also write the results as JSON\n";
 
 bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
@@ -69,6 +70,12 @@ int bench_command(const Args& args) {
         return kExitUsage;
       }
       options.domain_id = static_cast<uint32_t>(number);
+    } else if (arg == "--depth" && has_value) {
+      if (!parse_number(args[++i], 1000, number) || number < 1) {
+        std::cerr << "flisp bench: --depth '" << args[i] << "' must be an integer 1..1000\n";
+        return kExitUsage;
+      }
+      options.depth = static_cast<uint32_t>(number);
     } else if (arg == "--json" && has_value) {
       options.json_file = args[++i];
     } else if (arg == "--role" && has_value) {
@@ -87,7 +94,7 @@ int bench_command(const Args& args) {
   if (role == "sink" || role == "raw-sink") {
     return bench::run_transport_sink(
         role == "sink" ? bench::SinkKind::kFramework : bench::SinkKind::kRawDds, options.domain_id,
-        cancelled);
+        options.depth, cancelled);
   }
   if (!role.empty()) {
     std::cerr << "flisp bench: unknown --role '" << role << "' (sink, raw-sink)\n";

@@ -148,10 +148,14 @@ std::string this_program() {
 
 std::string describe_exit_status(int status) {
   switch (status) {
-    case kExitFailure: return "error";
-    case kExitUsage: return "bad command line";
-    case core::runtime::kExitComponentFailed: return "component failed";
-    default: return "";
+    case kExitFailure:
+      return "error";
+    case kExitUsage:
+      return "bad command line";
+    case core::runtime::kExitComponentFailed:
+      return "component failed";
+    default:
+      return "";
   }
 }
 

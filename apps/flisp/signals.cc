@@ -20,9 +20,13 @@ sigset_t stop_signal_set() {
 }
 std::mutex handler_mutex;
 std::function<void(int)> handler;
+int pending_signal = 0;  // arrived before a handler was set
 }  // namespace
 
 StopSignals::StopSignals() {
+  // A reader of our output that goes away (a killed `flisp launch`) must not
+  // kill us before we delete our DDS participant: write errors are handled.
+  signal(SIGPIPE, SIG_IGN);
   const sigset_t set = stop_signal_set();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
   thread_ = std::thread([] {
@@ -32,7 +36,11 @@ StopSignals::StopSignals() {
       if (sigwait(&waited, &signal_number) != 0) continue;
       if (signal_number == SIGUSR2) return;
       std::lock_guard<std::mutex> lock(handler_mutex);
-      if (handler) handler(signal_number);
+      if (handler) {
+        handler(signal_number);
+      } else {
+        pending_signal = signal_number;
+      }
     }
   });
 }
@@ -49,6 +57,10 @@ StopSignals::~StopSignals() {
 void StopSignals::on_signal(std::function<void(int)> new_handler) {
   std::lock_guard<std::mutex> lock(handler_mutex);
   handler = std::move(new_handler);
+  if (pending_signal != 0 && handler) {
+    handler(pending_signal);
+    pending_signal = 0;
+  }
 }
 
 }  // namespace flisp::apps

@@ -12,7 +12,9 @@ class StopSignals {
  public:
   StopSignals();
   ~StopSignals();
-  /// `handler(signal)` runs on the signal thread for each SIGINT/SIGTERM/SIGHUP.
+  /// `handler(signal)` runs on the signal thread for each SIGINT/SIGTERM/SIGHUP;
+  /// a signal that arrived before the handler was set is delivered at once.
+  /// Also ignores SIGPIPE.
   void on_signal(std::function<void(int)> handler);
 
  private:

@@ -71,8 +71,8 @@ class Decoder {
     std::vector<Field> fields;
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       if ((*it)->extensibility == Extensibility::kMutable) {
-        fail(reader_.offset(), "struct " + (*it)->name +
-                                   " is @mutable; its parameter-list encoding is not supported");
+        fail(reader_.offset(),
+             "struct " + (*it)->name + " is @mutable; its parameter-list encoding is not supported");
       }
       for (const Member& member : (*it)->members) {
         path_.push_back({&member.name, 0});
@@ -126,8 +126,8 @@ class Decoder {
     at = reader_.offset();
     std::uint64_t raw = 0;
     if (!reader_.read_unsigned(size, raw)) {
-      fail(at, std::string(what) + " needs " + std::to_string(size) + " bytes, " + remaining_text() +
-                   " remain");
+      fail(at,
+           std::string(what) + " needs " + std::to_string(size) + " bytes, " + remaining_text() + " remain");
     }
     return raw;
   }
@@ -192,7 +192,8 @@ class Decoder {
     std::size_t at = 0;
     const std::uint32_t length = read_u32("string length", at);
     if (length > reader_.remaining()) {
-      fail(at, "string length " + std::to_string(length) + " exceeds remaining " + remaining_text() + " bytes");
+      fail(at,
+           "string length " + std::to_string(length) + " exceeds remaining " + remaining_text() + " bytes");
     }
     std::string text(length, '\0');
     reader_.read_bytes(text.data(), length);
@@ -208,8 +209,8 @@ class Decoder {
     std::size_t at = 0;
     const std::uint32_t count = read_u32("wstring length", at);
     if (count > reader_.remaining() / 4) {
-      fail(at, "wstring length " + std::to_string(count) + " x 4 bytes exceeds remaining " + remaining_text() +
-                   " bytes");
+      fail(at, "wstring length " + std::to_string(count) + " x 4 bytes exceeds remaining " +
+                   remaining_text() + " bytes");
     }
     if (type.bound != 0 && count > type.bound) {
       fail(at, "wstring of " + std::to_string(count) + " characters exceeds its bound " +
@@ -230,7 +231,8 @@ class Decoder {
     std::size_t at = 0;
     const std::uint32_t number = read_u32("enum", at);
     const Enumerator* enumerator = def.find(number);
-    if (enumerator == nullptr) fail(at, "value " + std::to_string(number) + " is not an enumerator of " + def.name);
+    if (enumerator == nullptr)
+      fail(at, "value " + std::to_string(number) + " is not an enumerator of " + def.name);
     return Value::from_enum(enumerator->name, number);
   }
 
@@ -239,7 +241,8 @@ class Decoder {
     std::size_t at = 0;
     const std::uint32_t count = read_u32("sequence count", at);
     if (type.bound != 0 && count > type.bound) {
-      fail(at, "sequence count " + std::to_string(count) + " exceeds its bound " + std::to_string(type.bound));
+      fail(at,
+           "sequence count " + std::to_string(count) + " exceeds its bound " + std::to_string(type.bound));
     }
     const std::uint64_t min_size = std::max<std::uint64_t>(1, min_wire_size(*type.element));
     if (count != 0 && min_size > reader_.remaining() / count) {
@@ -298,13 +301,15 @@ Value decode_cdr(const TypeTable& types, std::string_view type_name, const std::
   const StructDef& def = types.get_struct(type_name);
   const std::string root = unscoped(def.name);
   if (size < 4) {
-    throw DecodeError(root, 0, "buffer of " + std::to_string(size) +
-                                   " bytes is shorter than the 4-byte encapsulation header");
+    throw DecodeError(
+        root, 0,
+        "buffer of " + std::to_string(size) + " bytes is shorter than the 4-byte encapsulation header");
   }
   const auto encapsulation = static_cast<std::uint16_t>(data[0] << 8 | data[1]);
   if (encapsulation > 1) {
-    throw DecodeError(root, 0, "encapsulation " + hex16(encapsulation) + " (" + encapsulation_name(encapsulation) +
-                                   ") is not supported; only CDR_BE (0x0000) and CDR_LE (0x0001) are");
+    throw DecodeError(root, 0,
+                      "encapsulation " + hex16(encapsulation) + " (" + encapsulation_name(encapsulation) +
+                          ") is not supported; only CDR_BE (0x0000) and CDR_LE (0x0001) are");
   }
   Decoder decoder(CdrReader(data, size, 4, encapsulation == 0), root, options.max_depth);
   return decoder.decode_struct(def);

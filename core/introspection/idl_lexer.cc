@@ -43,9 +43,7 @@ class Lexer {
   }
 
  private:
-  char peek(std::size_t ahead = 0) const {
-    return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
-  }
+  char peek(std::size_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
   bool at_end() const { return pos_ >= text_.size(); }
 
   void advance() {
@@ -146,7 +144,8 @@ class Lexer {
     const std::string_view digits = text_.substr(start, pos_ - start);
     const int base = digits.size() > 1 && digits[0] == '0' ? 8 : 10;
     for (char digit : digits) {
-      if (digit_value(digit) >= base) fail(token.line, token.column, "invalid digit '" + printable(digit) + "' in octal literal");
+      if (digit_value(digit) >= base)
+        fail(token.line, token.column, "invalid digit '" + printable(digit) + "' in octal literal");
       if (token.integer > (UINT64_MAX - digit_value(digit)) / base) {
         fail(token.line, token.column, "integer literal '" + std::string(digits) + "' exceeds 2^64 - 1");
       }
@@ -155,7 +154,8 @@ class Lexer {
   }
 
   void accumulate(IdlToken& token, int base, int digit) {
-    if (token.integer > (UINT64_MAX - digit) / base) fail(token.line, token.column, "integer literal exceeds 2^64 - 1");
+    if (token.integer > (UINT64_MAX - digit) / base)
+      fail(token.line, token.column, "integer literal exceeds 2^64 - 1");
     token.integer = token.integer * base + digit;
     advance();
   }
@@ -170,7 +170,8 @@ class Lexer {
       advance();
     }
     if (at_end() || peek() == '\n') {
-      fail(token.line, token.column, quote == '"' ? "unterminated string literal" : "unterminated character literal");
+      fail(token.line, token.column,
+           quote == '"' ? "unterminated string literal" : "unterminated character literal");
     }
     advance();
   }

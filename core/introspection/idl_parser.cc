@@ -14,8 +14,7 @@
 namespace flisp::introspection {
 
 IdlError::IdlError(const std::string& source, int line, int column, const std::string& message)
-    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                         message),
+    : std::runtime_error(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + message),
       line_(line),
       column_(column),
       message_(message) {}
@@ -27,21 +26,21 @@ using SpecPtr = std::shared_ptr<const TypeSpec>;
 
 /// Words that cannot name a declaration or member.
 const std::set<std::string, std::less<>> kKeywords = {
-    "module", "struct",  "enum",   "typedef", "const",  "sequence", "string", "wstring",
-    "union",  "switch",  "case",   "default", "boolean", "char",    "wchar",  "octet",
-    "short",  "long",    "unsigned", "float", "double", "fixed",    "any",    "Object",
-    "int8",   "uint8",   "int16",  "uint16",  "int32",  "uint32",   "int64",  "uint64",
-    "map",    "TRUE",    "FALSE",  "void",    "native", "interface", "bitset", "bitmask"};
+    "module", "struct", "enum",     "typedef", "const",   "sequence",  "string", "wstring",
+    "union",  "switch", "case",     "default", "boolean", "char",      "wchar",  "octet",
+    "short",  "long",   "unsigned", "float",   "double",  "fixed",     "any",    "Object",
+    "int8",   "uint8",  "int16",    "uint16",  "int32",   "uint32",    "int64",  "uint64",
+    "map",    "TRUE",   "FALSE",    "void",    "native",  "interface", "bitset", "bitmask"};
 
 /// Declarations of IDL that carry no data type we can decode.
 const std::set<std::string, std::less<>> kUnsupportedDeclarations = {
-    "union",    "bitset",  "bitmask",   "interface", "valuetype",  "exception", "native",
-    "abstract", "local",   "custom",    "eventtype", "component",  "home",      "porttype",
-    "connector", "typeid", "typeprefix", "import"};
+    "union",  "bitset",   "bitmask",   "interface", "valuetype",  "exception",
+    "native", "abstract", "local",     "custom",    "eventtype",  "component",
+    "home",   "porttype", "connector", "typeid",    "typeprefix", "import"};
 
 struct Annotation {
-  std::string name;  ///< without '@', e.g. "key", "extensibility"
-  std::string args;  ///< argument tokens joined by spaces, "" when none
+  std::string name;                   ///< without '@', e.g. "key", "extensibility"
+  std::string args;                   ///< argument tokens joined by spaces, "" when none
   std::optional<std::int64_t> value;  ///< the argument of @value(...)
   int line = 0;
   int column = 0;
@@ -191,8 +190,8 @@ class Parser {
   void check_new_name(const std::string& name, const IdlToken& token) {
     if (!table_.contains(name)) return;
     const auto& [line, column] = declared_at_.at(name);
-    fail_at(token, "'" + name + "' is already declared at " + source_ + ":" + std::to_string(line) +
-                       ":" + std::to_string(column));
+    fail_at(token, "'" + name + "' is already declared at " + source_ + ":" + std::to_string(line) + ":" +
+                       std::to_string(column));
   }
 
   void record_declaration(const std::string& name, const IdlToken& token) {
@@ -326,9 +325,8 @@ class Parser {
       std::string kind = annotation.name;
       if (kind == "extensibility") {
         kind = annotation.args;
-        std::transform(kind.begin(), kind.end(), kind.begin(), [](char c) {
-          return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
-        });
+        std::transform(kind.begin(), kind.end(), kind.begin(),
+                       [](char c) { return static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c); });
         if (kind != "final" && kind != "appendable" && kind != "mutable") {
           fail_at(annotation.line, annotation.column,
                   "unknown extensibility '" + annotation.args + "' (expected FINAL, APPENDABLE or MUTABLE)");
@@ -350,7 +348,8 @@ class Parser {
       name = expect_identifier("a member name");
       const SpecPtr member_type = parse_array_dimensions(type);
       check_complete(*member_type, name_token, "member '" + name + "'");
-      if (has_member(def, name)) fail_at(name_token, "duplicate member '" + name + "' in struct '" + def.name + "'");
+      if (has_member(def, name))
+        fail_at(name_token, "duplicate member '" + name + "' in struct '" + def.name + "'");
       if (annotation_is_set(annotations, "optional")) {
         const Annotation& optional = *find_annotation(annotations, "optional");
         fail_at(optional.line, optional.column,
@@ -397,7 +396,8 @@ class Parser {
       enumerator = expect_identifier("an enumerator name");
       std::int64_t value = next;
       if (const Annotation* explicit_value = find_annotation(annotations, "value")) {
-        if (!explicit_value->value) fail_at(token, "@value of enumerator '" + enumerator + "' needs an argument");
+        if (!explicit_value->value)
+          fail_at(token, "@value of enumerator '" + enumerator + "' needs an argument");
         value = *explicit_value->value;
       }
       if (value < INT32_MIN || value > static_cast<std::int64_t>(UINT32_MAX)) {
@@ -405,7 +405,8 @@ class Parser {
                            "' does not fit in 32 bits");
       }
       for (const Enumerator& other : def.enumerators) {
-        if (other.name == enumerator) fail_at(token, "duplicate enumerator '" + enumerator + "' in enum '" + name + "'");
+        if (other.name == enumerator)
+          fail_at(token, "duplicate enumerator '" + enumerator + "' in enum '" + name + "'");
         if (other.value == static_cast<std::uint32_t>(value)) {
           fail_at(token, "enumerators '" + other.name + "' and '" + enumerator + "' of enum '" + name +
                              "' have the same value " + std::to_string(value));
@@ -547,9 +548,10 @@ class Parser {
     if (accept("string")) return parse_string_spec(TypeSpec::Kind::kString, "string");
     if (accept("wstring")) return parse_string_spec(TypeSpec::Kind::kWstring, "wstring");
     if (accept("sequence")) return parse_sequence_spec(token);
-    static const std::set<std::string, std::less<>> kUnsupportedTypes = {"fixed", "any", "Object",
+    static const std::set<std::string, std::less<>> kUnsupportedTypes = {"fixed",     "any", "Object",
                                                                          "ValueBase", "map", "void"};
-    if (kUnsupportedTypes.count(token.text) != 0) fail_at(token, "type '" + token.text + "' is not supported");
+    if (kUnsupportedTypes.count(token.text) != 0)
+      fail_at(token, "type '" + token.text + "' is not supported");
     const std::string name = parse_and_resolve_name("a type");
     if (const StructDef* def = table_.find_struct(name)) {
       auto spec = std::make_shared<TypeSpec>();
@@ -616,7 +618,8 @@ class Parser {
   /// Typedef chains can nest containers without nesting the text.
   void check_nesting(const TypeSpec& spec, const IdlToken& token) const {
     if (spec.nesting > kMaxIdlNesting) {
-      fail_at(token, "type nests sequences and arrays deeper than " + std::to_string(kMaxIdlNesting) + " levels");
+      fail_at(token,
+              "type nests sequences and arrays deeper than " + std::to_string(kMaxIdlNesting) + " levels");
     }
   }
 
@@ -652,7 +655,8 @@ class Parser {
     while (true) {
       const IdlToken& op = peek();
       const auto& operators = kLevels[level];
-      if (op.kind != Kind::kPunct || std::find(operators.begin(), operators.end(), op.text) == operators.end()) {
+      if (op.kind != Kind::kPunct ||
+          std::find(operators.begin(), operators.end(), op.text) == operators.end()) {
         return left;
       }
       if (op.text == ">>" && in_angle_) return left;
@@ -680,7 +684,8 @@ class Parser {
       }
     }
     if (c == '<' || c == '>') {
-      if (right < 0 || right > 63) fail_at(op, "shift by " + std::to_string(right) + " is out of range 0..63");
+      if (right < 0 || right > 63)
+        fail_at(op, "shift by " + std::to_string(right) + " is out of range 0..63");
       if (c == '>') return left >> right;
       result = static_cast<std::int64_t>(static_cast<std::uint64_t>(left) << right);
       overflow = (result >> right) != left;
@@ -743,8 +748,6 @@ class Parser {
 
 }  // namespace
 
-TypeTable parse_idl(std::string_view text, const std::string& source) {
-  return Parser(text, source).run();
-}
+TypeTable parse_idl(std::string_view text, const std::string& source) { return Parser(text, source).run(); }
 
 }  // namespace flisp::introspection

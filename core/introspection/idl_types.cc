@@ -136,8 +136,8 @@ const StructDef& TypeTable::get_struct(std::string_view name) const {
   if (const StructDef* found = find_struct(name)) return *found;
   std::string known;
   for (const auto& def : structs_) known += (known.empty() ? "" : ", ") + def->name;
-  throw std::invalid_argument("no struct '" + std::string(name) + "' in the IDL; its structs are: " +
-                              (known.empty() ? "(none)" : known));
+  throw std::invalid_argument("no struct '" + std::string(name) +
+                              "' in the IDL; its structs are: " + (known.empty() ? "(none)" : known));
 }
 
 std::vector<std::string> TypeTable::struct_names() const {

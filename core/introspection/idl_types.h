@@ -50,7 +50,7 @@ struct TypeSpec {
 
   Kind kind = Kind::kPrimitive;
   Primitive primitive = Primitive::kBool;  ///< kPrimitive only
-  std::uint32_t bound = 0;   ///< kString, kWstring, kSequence: maximum length, 0 = unbounded
+  std::uint32_t bound = 0;                 ///< kString, kWstring, kSequence: maximum length, 0 = unbounded
   std::uint32_t length = 0;  ///< kArray: element count, > 0 (T x[2][3] is an array of 2 arrays of 3)
   std::shared_ptr<const TypeSpec> element;  ///< kSequence, kArray: element type
   const EnumDef* enum_def = nullptr;        ///< kEnum: owned by the TypeTable
@@ -76,9 +76,9 @@ struct Member {
 };
 
 struct StructDef {
-  std::string name;                   ///< fully scoped, e.g. "flisp::msg::Header"
-  const StructDef* base = nullptr;    ///< `struct A : B`: B, whose members come first on the wire
-  std::vector<Member> members;        ///< own members in declaration order (base's excluded)
+  std::string name;                 ///< fully scoped, e.g. "flisp::msg::Header"
+  const StructDef* base = nullptr;  ///< `struct A : B`: B, whose members come first on the wire
+  std::vector<Member> members;      ///< own members in declaration order (base's excluded)
   Extensibility extensibility = Extensibility::kFinal;
   /// As min_wire_size(), base included. parse_idl sets it (>= 1); a table built
   /// by hand must set it too (the decoder treats 0 as 1).

@@ -6,8 +6,9 @@ namespace flisp::introspection {
 
 std::string format_float(double value, bool single) {
   char buffer[64];
-  const std::to_chars_result result = single ? std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value))
-                                             : std::to_chars(buffer, buffer + sizeof buffer, value);
+  const std::to_chars_result result =
+      single ? std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(value))
+             : std::to_chars(buffer, buffer + sizeof buffer, value);
   std::string text(buffer, result.ptr);
   const std::size_t exponent = text.find('e');
   if (text.find('.') == std::string::npos) {

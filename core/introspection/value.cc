@@ -41,7 +41,8 @@ std::string with_article(const std::string& noun) {
 }  // namespace
 
 void Value::wrong_kind(const char* wanted) const {
-  throw std::invalid_argument("value is " + with_article(kind_name(kind())) + ", not " + with_article(wanted));
+  throw std::invalid_argument("value is " + with_article(kind_name(kind())) + ", not " +
+                              with_article(wanted));
 }
 
 bool Value::is_number() const {
@@ -168,7 +169,8 @@ const Value* Value::find(std::string_view path) const {
       if (end >= path.size() || path[end] != ']') bad_path(path, end, "']'");
       if (current != nullptr) {
         const auto* elements = std::get_if<std::vector<Value>>(&current->data_);
-        current = elements != nullptr && !overflow && index < elements->size() ? &(*elements)[index] : nullptr;
+        current =
+            elements != nullptr && !overflow && index < elements->size() ? &(*elements)[index] : nullptr;
       }
       pos = end + 1;
     } else {

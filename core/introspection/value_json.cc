@@ -124,6 +124,8 @@ class JsonWriter {
 
 }  // namespace
 
-std::string to_json(const Value& value, const RenderOptions& options) { return JsonWriter(options).render(value); }
+std::string to_json(const Value& value, const RenderOptions& options) {
+  return JsonWriter(options).render(value);
+}
 
 }  // namespace flisp::introspection

@@ -103,7 +103,8 @@ class YamlWriter {
       case Value::Kind::kUint: return std::to_string(value.as_uint());
       case Value::Kind::kFloat: return yaml_float(value.as_double(), value.is_single_precision());
       case Value::Kind::kString: return yaml_string(value.as_string());
-      case Value::Kind::kEnum: return yaml_string(value.enum_name()) + "  # " + std::to_string(value.enum_number());
+      case Value::Kind::kEnum:
+        return yaml_string(value.enum_name()) + "  # " + std::to_string(value.enum_number());
       case Value::Kind::kBytes:
         return options_.bytes_as_summary ? "<" + std::to_string(value.as_bytes().size()) + " bytes>" : "[]";
       case Value::Kind::kArray: return "[]";
@@ -124,7 +125,8 @@ class YamlWriter {
       for (const Field& field : value.fields()) write_field(field, indent);
       return;
     }
-    const std::size_t count = value.kind() == Value::Kind::kBytes ? value.as_bytes().size() : value.elements().size();
+    const std::size_t count =
+        value.kind() == Value::Kind::kBytes ? value.as_bytes().size() : value.elements().size();
     const std::size_t shown =
         options_.max_array_elements == 0 ? count : std::min(count, options_.max_array_elements);
     for (std::size_t i = 0; i < shown; ++i) {
@@ -134,7 +136,8 @@ class YamlWriter {
         write_item(value.elements()[i], indent);
       }
     }
-    if (shown < count) out_ += take_prefix(indent) + "- " + yaml_string(more_elements_text(count - shown)) + "\n";
+    if (shown < count)
+      out_ += take_prefix(indent) + "- " + yaml_string(more_elements_text(count - shown)) + "\n";
   }
 
   void write_item(const Value& value, std::size_t indent) {
@@ -165,6 +168,8 @@ class YamlWriter {
 
 }  // namespace
 
-std::string to_yaml(const Value& value, const RenderOptions& options) { return YamlWriter(options).render(value); }
+std::string to_yaml(const Value& value, const RenderOptions& options) {
+  return YamlWriter(options).render(value);
+}
 
 }  // namespace flisp::introspection

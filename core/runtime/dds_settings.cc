@@ -206,6 +206,7 @@ dds::DataWriterQos writer_qos(const QoS& qos, const std::vector<uint8_t>& user_d
   // KEEP_LAST writers replace their oldest sample when full, acknowledged or
   // not, so `depth` slots never stall a RELIABLE writer on a slow reader.
   apply_port_qos(qos, static_cast<int32_t>(qos.depth), q);
+  q.resource_limits().extra_samples = kWriterExtraSamples;
   q.publish_mode().kind = dds::SYNCHRONOUS_PUBLISH_MODE;
   q.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(kHeartbeatPeriod_s);
   q.user_data().data_vec(octets(user_data));

@@ -3,10 +3,12 @@
 // includes Fast DDS and must stay out of component-facing headers.
 //
 // The numbers here were measured for 1 MiB flisp::msg::PointCloud at 10-20 Hz
-// between two processes on one 2-core host (docs/benchmarks, "DDS settings"):
-// a 16 MiB shared-memory segment (the default 512 KiB one makes 1 MiB samples
-// take ~11 ms), 4 MiB UDP socket buffers (the 208 KiB default drops fragments),
-// synchronous publishing (asynchronous was slower), and bounded resource limits.
+// between two processes on one 2-core host: a 16 MiB shared-memory segment
+// (the default 512 KiB one makes 1 MiB samples take ~11 ms; p50 ~0.7 ms with
+// 16 MiB), 4 MiB UDP socket buffers (the 208 KiB default drops fragments or,
+// RELIABLE, repairs them for ~22 ms), synchronous publishing (asynchronous was
+// slower), and resource limits sized to the history depth. Data sharing (p50
+// ~0.35-0.5 ms) engages only for bounded types; our PointCloud is unbounded.
 #pragma once
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -29,14 +31,23 @@ namespace flisp::core::runtime {
 constexpr uint32_t kMaxParticipantsPerHost = 32;
 
 /// Period of a reliable writer's heartbeat while it has unacknowledged samples
-/// [s]. Below the 50 ms period of a 20 Hz cloud, so a lost fragment is repaired
-/// before the next sample replaces it in a depth-1 history (Fast DDS' 3 s
-/// default would lose or delay it by seconds).
+/// [s]. Fast DDS already sends a heartbeat after each sample; the periodic one
+/// recovers when that heartbeat or a repair is lost. Below the 50 ms period of
+/// a 20 Hz cloud, so the repair ends before the next sample replaces the lost
+/// one in a depth-1 history (Fast DDS' default is 3 s). It runs only while
+/// samples are unacknowledged, so it costs nothing on a healthy link.
 constexpr double kHeartbeatPeriod_s = 0.025;
 
 /// Extra reader history slots beyond `depth`: samples still being reassembled
 /// from fragments (one per matched writer sending) and one being handed over.
 constexpr int32_t kReaderExtraSamples = 8;
+
+/// Extra writer payload slots beyond `depth` (Fast DDS' extra_samples, default
+/// 1). With data sharing the reader reads the sample in the writer's pool, which
+/// reuses the oldest free slot: with 1 extra slot a reader held up 180 ms lost
+/// every held-up 20 Hz sample, silently even when RELIABLE; with 4 none was
+/// lost. Costs (depth + this) x sample size of /dev/shm per bounded writer.
+constexpr int32_t kWriterExtraSamples = 4;
 
 /// "host=<host>;process=<process>;pid=<pid>", the participant user data tools
 /// parse to show who is who.
@@ -64,11 +75,12 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const TransportSpec
                                                              const std::string& user_data);
 
 /// Writer QoS from a port's QoS: reliability, durability and KEEP_LAST `depth`
-/// history (resource limits sized to the depth so nothing preallocates the
-/// default 100 samples), PREALLOCATED_WITH_REALLOC memory, synchronous
-/// publishing, heartbeat every kHeartbeatPeriod_s, data sharing automatic (it
-/// engages only for bounded, unkeyed types between processes on one host), and
-/// `user_data` advertised with the writer (the type's hash and IDL).
+/// history (resource limits sized to the depth, so nothing preallocates the
+/// default 100 samples, plus kWriterExtraSamples spare slots),
+/// PREALLOCATED_WITH_REALLOC memory, synchronous publishing, a heartbeat every
+/// kHeartbeatPeriod_s, data sharing automatic (it engages only for bounded,
+/// unkeyed types between processes on one host, and never with DDS security),
+/// and `user_data` advertised with the writer (the type's hash and IDL).
 /// Throws std::invalid_argument when qos.depth is 0.
 eprosima::fastdds::dds::DataWriterQos writer_qos(const QoS& qos,
                                                  const std::vector<uint8_t>& user_data);

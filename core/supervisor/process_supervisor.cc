@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -36,25 +37,44 @@ std::string seconds_text(double seconds) {
 
 const char* signal_name(int signal_number) {
   switch (signal_number) {
-    case SIGHUP: return "SIGHUP";
-    case SIGINT: return "SIGINT";
-    case SIGQUIT: return "SIGQUIT";
-    case SIGILL: return "SIGILL";
-    case SIGTRAP: return "SIGTRAP";
-    case SIGABRT: return "SIGABRT";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGKILL: return "SIGKILL";
-    case SIGUSR1: return "SIGUSR1";
-    case SIGSEGV: return "SIGSEGV";
-    case SIGUSR2: return "SIGUSR2";
-    case SIGPIPE: return "SIGPIPE";
-    case SIGALRM: return "SIGALRM";
-    case SIGTERM: return "SIGTERM";
-    case SIGXCPU: return "SIGXCPU";
-    case SIGXFSZ: return "SIGXFSZ";
-    case SIGSYS: return "SIGSYS";
-    default: return nullptr;
+    case SIGHUP:
+      return "SIGHUP";
+    case SIGINT:
+      return "SIGINT";
+    case SIGQUIT:
+      return "SIGQUIT";
+    case SIGILL:
+      return "SIGILL";
+    case SIGTRAP:
+      return "SIGTRAP";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGKILL:
+      return "SIGKILL";
+    case SIGUSR1:
+      return "SIGUSR1";
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGUSR2:
+      return "SIGUSR2";
+    case SIGPIPE:
+      return "SIGPIPE";
+    case SIGALRM:
+      return "SIGALRM";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGXCPU:
+      return "SIGXCPU";
+    case SIGXFSZ:
+      return "SIGXFSZ";
+    case SIGSYS:
+      return "SIGSYS";
+    default:
+      return nullptr;
   }
 }
 
@@ -159,6 +179,12 @@ class Supervision {
   }
 
   SupervisorResult run() {
+    // An inherited SIG_IGN for SIGCHLD would make the kernel reap children itself
+    // and hide their exit statuses.
+    struct sigaction child_action {};
+    if (sigaction(SIGCHLD, nullptr, &child_action) == 0 && child_action.sa_handler == SIG_IGN) {
+      signal(SIGCHLD, SIG_DFL);
+    }
     handled_stop_requests_ = stop_requests_.load();
     if (handled_stop_requests_ > 0) {
       result_.message = "stop requested before start; nothing started";
@@ -211,8 +237,8 @@ class Supervision {
   }
 
   int running_count() const {
-    return static_cast<int>(
-        std::count_if(children_.begin(), children_.end(), [](const Child& c) { return c.pid > 0; }));
+    return static_cast<int>(std::count_if(children_.begin(), children_.end(),
+                                          [](const Child& c) { return c.pid > 0; }));
   }
 
   /// Forks and execs `child`; on failure records kStartFailed and begins the stop.
@@ -242,8 +268,8 @@ class Supervision {
     int err_pipe[2] = {-1, -1};
     int exec_pipe[2] = {-1, -1};
     auto close_all = [&] {
-      for (int* fd : {&out_pipe[0], &out_pipe[1], &err_pipe[0], &err_pipe[1], &exec_pipe[0],
-                      &exec_pipe[1]}) {
+      for (int* fd :
+           {&out_pipe[0], &out_pipe[1], &err_pipe[0], &err_pipe[1], &exec_pipe[0], &exec_pipe[1]}) {
         close_fd(*fd);
       }
     };
@@ -260,8 +286,8 @@ class Supervision {
       close_all();
       return false;
     }
-    if (pid == 0) exec_child(parent, executable.c_str(), argv.data(), out_pipe[1], err_pipe[1],
-                             exec_pipe[1]);
+    if (pid == 0)
+      exec_child(parent, executable.c_str(), argv.data(), out_pipe[1], err_pipe[1], exec_pipe[1]);
     setpgid(pid, pid);  // also done by the child; whichever runs first wins the race
     close_fd(out_pipe[1]);
     close_fd(err_pipe[1]);
@@ -365,17 +391,21 @@ class Supervision {
       if (child.pid <= 0) continue;
       int status = 0;
       const pid_t result = waitpid(child.pid, &status, WNOHANG);
-      if (result != child.pid) continue;
+      // ECHILD: someone else reaped it (a waitpid(-1) elsewhere); it is gone all the same.
+      const bool reaped_elsewhere = result < 0 && errno == ECHILD;
+      if (result != child.pid && !reaped_elsewhere) continue;
       read_stream(child.out, true);
       read_stream(child.err, true);
       close_fds(child);
       const pid_t pid = child.pid;
       child.pid = -1;
-      on_exit(child, pid, status);
+      on_exit(child, pid, reaped_elsewhere ? std::nullopt : std::optional<int>(status));
     }
   }
 
-  std::string exit_reason(int status) const {
+  std::string exit_reason(std::optional<int> wait_status) const {
+    if (!wait_status) return "exited (status unknown: it was reaped outside the supervisor)";
+    const int status = *wait_status;
     std::string reason = describe_wait_status(status);
     if (WIFEXITED(status) && options_.describe_exit_status) {
       const std::string words = options_.describe_exit_status(WEXITSTATUS(status));
@@ -384,25 +414,26 @@ class Supervision {
     return reason;
   }
 
-  void on_exit(Child& child, pid_t pid, int status) {
+  void on_exit(Child& child, pid_t pid, std::optional<int> status) {
     const std::string& name = child.spec->name;
     if (stopping_) {
       say("process '" + name + "' stopped: " + exit_reason(status));
       return;
     }
     std::string reason = exit_reason(status);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) reason += " while it was expected to run";
+    if (status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0) {
+      reason += " while it was expected to run";
+    }
     const Clock::time_point now = Clock::now();
     const double uptime_s = std::chrono::duration<double>(now - child.started_at).count();
     if (uptime_s >= options_.backoff.reset_after_s) child.consecutive_failures = 0;
     if (options_.max_restarts && child.restarts >= *options_.max_restarts) {
       const int limit = *options_.max_restarts;
       result_.status = SupervisorResult::Status::kRestartLimit;
-      result_.message =
-          "process '" + name + "' " + reason + "; not restarting: " +
-          (limit == 0 ? std::string("restarts are disabled")
-                      : "it was already restarted " + std::to_string(child.restarts) +
-                            " times (the limit)");
+      result_.message = "process '" + name + "' " + reason + "; not restarting: " +
+                        (limit == 0 ? std::string("restarts are disabled")
+                                    : "it was already restarted " + std::to_string(child.restarts) +
+                                          " times (the limit)");
       say(result_.message);
       begin_stop();
       return;
@@ -412,8 +443,8 @@ class Supervision {
     const double delay_s = backoff_delay_s(options_.backoff, child.consecutive_failures);
     say("process '" + name + "' " + reason + "; restarting in " + seconds_text(delay_s) +
         " (restart " + std::to_string(child.restarts) + ")");
-    child.restart_at = now + std::chrono::duration_cast<Clock::duration>(
-                                 std::chrono::duration<double>(delay_s));
+    child.restart_at =
+        now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay_s));
     if (options_.after_unexpected_exit) options_.after_unexpected_exit(name, pid);
   }
 

@@ -100,8 +100,8 @@ struct SupervisorResult {
     kStartFailed,   ///< a child could not be started (fork, pipe or exec failed)
   };
   Status status = Status::kStopped;
-  std::string message;               ///< what happened, naming the child
-  std::vector<std::string> killed;   ///< children that needed SIGKILL at shutdown
+  std::string message;              ///< what happened, naming the child
+  std::vector<std::string> killed;  ///< children that needed SIGKILL at shutdown
 
   bool ok() const { return status == Status::kStopped; }
 };
@@ -120,7 +120,10 @@ class ProcessSupervisor {
 
   /// Starts every child, then supervises until request_stop() or a failure
   /// (see SupervisorResult::Status); returns once every child has been reaped.
-  /// Call once. Children are tied (PR_SET_PDEATHSIG) to the calling thread.
+  /// Call once. Children are tied (PR_SET_PDEATHSIG) to the calling thread, which
+  /// must outlive them (run() returns only after reaping them all). An inherited
+  /// SIG_IGN for SIGCHLD is reset to SIG_DFL, so that exit statuses can be read.
+  /// Throws std::logic_error on a second call.
   SupervisorResult run();
 
   /// Asks run() to stop all children: SIGTERM to each process group, SIGKILL to

@@ -49,6 +49,7 @@ ShmCleanupReport remove_unused_dds_shm_files(const ShmCleanupOptions& options = 
 
 /// Names of the Fast DDS shared-memory files in `directory` that process `pid`
 /// has open or mapped now (empty when it does not exist). For tests and reports.
-std::vector<std::string> dds_shm_files_used_by(pid_t pid, const std::string& directory = "/dev/shm");
+std::vector<std::string> dds_shm_files_used_by(pid_t pid,
+                                               const std::string& directory = "/dev/shm");
 
 }  // namespace flisp::core::supervisor

@@ -26,10 +26,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <deque>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -74,11 +76,13 @@ constexpr uint64_t kQuickLadderMinMessages = 20;
 constexpr double kMinAchievedFraction = 0.9;
 // Warm-up messages per size after the first one arrives (history reallocation, page faults).
 constexpr int kWarmupMessages = 5;
+constexpr int kQuickWarmupMessages = 2;
 constexpr auto kWarmupPeriod = std::chrono::milliseconds(50);
 constexpr auto kStartTimeout = std::chrono::seconds(30);
 constexpr auto kReplyTimeout = std::chrono::seconds(20);
 constexpr auto kDrainLimit = std::chrono::seconds(5);
 constexpr auto kDrainQuietMin = std::chrono::milliseconds(300);
+constexpr auto kQuickDrainQuietMin = std::chrono::milliseconds(150);
 // Sleep until this long before a send, then yield-spin: sub-10 us send times.
 constexpr TimeNs kSpinWindow_ns = 150'000;
 // Payload addresses remembered for the zero-copy check (in flight << this).
@@ -88,9 +92,13 @@ constexpr std::size_t kRecordReserve = 1u << 18;
 constexpr double kMiB = 1024.0 * 1024.0;
 
 // The QoS of the measured port on both sides (and of the raw writer/reader):
-// reliable, volatile, 4 deep, queued, as the demo's cloud monitor uses.
-const core::QoS kBenchQoS{core::Reliability::kReliable, core::Durability::kVolatile, 4,
-                          core::WhenBusy::kQueue};
+// reliable, volatile, `depth` deep (4 by default, as the demo's cloud monitor),
+// queued. The components declare the default; the deployment overrides the depth.
+core::QoS bench_qos(uint32_t depth) {
+  return {core::Reliability::kReliable, core::Durability::kVolatile, depth,
+          core::WhenBusy::kQueue};
+}
+constexpr uint32_t kDefaultDepth = 4;
 
 constexpr const char* kInProcessTopic = "bench/inproc";
 constexpr const char* kCloudTopic = "bench/cloud";
@@ -121,6 +129,10 @@ std::string format(const char* pattern, double value) {
 std::string latency_text(double us) {
   if (us < 1000.0) return format("%.1f µs", us);
   return format("%.2f ms", us / 1000.0);
+}
+
+std::string signed_latency_text(double us) {
+  return (us < 0 ? "−" : "+") + latency_text(std::fabs(us));
 }
 
 std::string rate_text(double hz) {
@@ -210,7 +222,7 @@ class SideChannel {
 class BenchSource : public core::Component {
  public:
   explicit BenchSource(core::ComponentContext& context) : Component(context) {
-    out_ = declare_output<msg::PointCloud>("cloud", kBenchQoS);
+    out_ = declare_output<msg::PointCloud>("cloud", bench_qos(kDefaultDepth));
     SideChannel::get().set_source(this);
   }
   ~BenchSource() override { SideChannel::get().clear_source(this); }
@@ -244,14 +256,15 @@ class BenchSink : public core::Component {
           side.add({seq, now - core::from_msg_time(cloud->header().stamp()),
                     side.is_published_buffer(seq, cloud->data().data())});
         },
-        kBenchQoS);
+        bench_qos(kDefaultDepth));
   }
 };
 
 // ---------------------------------------------------------------------------
 // The deployment both framework cases load (parent and child parse the same text).
 
-std::string deployment_yaml(uint32_t domain_id) {
+std::string deployment_yaml(uint32_t domain_id, uint32_t depth) {
+  const std::string qos = ", qos: {cloud: {depth: " + std::to_string(depth) + "}}";
   return "name: bench_transport\n"
          "domain_id: " + std::to_string(domain_id) + "\n"
          "transport: {interfaces: [127.0.0.1]}\n"
@@ -259,20 +272,21 @@ std::string deployment_yaml(uint32_t domain_id) {
          "  - name: inproc\n"
          "    components:\n"
          "      - {name: inproc_source, type: bench/transport_source, remap: {cloud: " +
-         kInProcessTopic + "}}\n"
+         kInProcessTopic + "}" + qos + "}\n"
          "      - {name: inproc_sink, type: bench/transport_sink, remap: {cloud: " +
-         kInProcessTopic + "}}\n"
+         kInProcessTopic + "}" + qos + "}\n"
          "  - name: source\n"
          "    components:\n"
          "      - {name: source, type: bench/transport_source, remap: {cloud: " + kCloudTopic +
-         "}}\n"
+         "}" + qos + "}\n"
          "  - name: sink\n"
          "    components:\n"
-         "      - {name: sink, type: bench/transport_sink, remap: {cloud: " + kCloudTopic + "}}\n";
+         "      - {name: sink, type: bench/transport_sink, remap: {cloud: " + kCloudTopic + "}" +
+         qos + "}\n";
 }
 
-core::Deployment bench_deployment(uint32_t domain_id) {
-  return core::parse_deployment(deployment_yaml(domain_id), "bench_transport (built in)");
+core::Deployment bench_deployment(uint32_t domain_id, uint32_t depth) {
+  return core::parse_deployment(deployment_yaml(domain_id, depth), "bench_transport (built in)");
 }
 
 msg::PointCloud make_cloud(uint32_t bytes) {
@@ -323,7 +337,7 @@ class RawParticipant {
 
 class RawWriter {
  public:
-  RawWriter(uint32_t domain_id, const core::TransportSpec& transport)
+  RawWriter(uint32_t domain_id, const core::TransportSpec& transport, const core::QoS& qos)
       : participant_(domain_id, transport, "bench_transport/raw_source") {
     auto* publisher = participant_.participant()->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
     // The framework advertises the type's IDL as writer user data; so do we.
@@ -332,7 +346,7 @@ class RawWriter {
                   ? nullptr
                   : publisher->create_datawriter(
                         participant_.topic(),
-                        core::runtime::writer_qos(kBenchQoS,
+                        core::runtime::writer_qos(qos,
                                                   std::vector<uint8_t>(idl.begin(), idl.end())),
                         nullptr, dds::StatusMask::none());
     if (writer_ == nullptr) throw std::runtime_error("raw DDS: cannot create the writer");
@@ -376,13 +390,13 @@ class RawListener : public dds::DataReaderListener {
 
 class RawReader {
  public:
-  RawReader(uint32_t domain_id, const core::TransportSpec& transport)
+  RawReader(uint32_t domain_id, const core::TransportSpec& transport, const core::QoS& qos)
       : participant_(domain_id, transport, "bench_transport/raw_sink") {
     auto* subscriber = participant_.participant()->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
     reader_ = subscriber == nullptr
                   ? nullptr
                   : subscriber->create_datareader(participant_.topic(),
-                                                  core::runtime::reader_qos(kBenchQoS), &listener_,
+                                                  core::runtime::reader_qos(qos), &listener_,
                                                   dds::StatusMask::data_available());
     if (reader_ == nullptr) throw std::runtime_error("raw DDS: cannot create the reader");
   }
@@ -424,10 +438,10 @@ class FrameworkSender : public Sender {
 class RawSender : public Sender {
  public:
   explicit RawSender(RawWriter& writer) : writer_(writer) {}
-  // The writer serialises on write: one message is reused, as raw code would.
-  void prepare(const msg::PointCloud& cloud) override {
-    if (message_.data().size() != cloud.data().size()) message_ = cloud;
-  }
+  // Each message's payload is written anew, as a driver would, into one reused
+  // message (the writer serialises on write); the framework's sender also
+  // allocates it, because published messages are shared and immutable.
+  void prepare(const msg::PointCloud& cloud) override { message_ = cloud; }
   TimeNs send() override {
     message_.header().seq(next_seq_++);
     const TimeNs start = steady_ns();
@@ -664,6 +678,9 @@ struct Plan {
   std::vector<double> ladder_hz;
   double ladder_step_s = kFullLadderStep_s;
   uint64_t ladder_min_messages = kFullLadderMinMessages;
+  bool retry_failed_step = true;  // run a failed ladder step once more (not in quick runs)
+  Clock::duration drain_quiet = kDrainQuietMin;
+  int warmup_messages = kWarmupMessages;
   std::function<bool()> cancelled;
 
   void check_cancelled() const {
@@ -684,9 +701,9 @@ void wait_until_ns(TimeNs due) {
 }
 
 // Waits until `expected` records are in the sink, or nothing arrived for a while.
-void drain(Sink& sink, uint64_t expected, TimeNs period_ns) {
+void drain(Sink& sink, uint64_t expected, TimeNs period_ns, Clock::duration quiet_min) {
   const auto quiet = std::max<Clock::duration>(
-      kDrainQuietMin, std::chrono::nanoseconds(std::min<TimeNs>(5 * period_ns, 2'000'000'000)));
+      quiet_min, std::chrono::nanoseconds(std::min<TimeNs>(5 * period_ns, 2'000'000'000)));
   const auto give_up = Clock::now() + kDrainLimit;
   uint64_t seen = sink.count();
   auto last_change = Clock::now();
@@ -729,7 +746,7 @@ TransportStep run_step(const std::string& case_id, Sender& sender, Sink& sink,
     if (i + 1 < count) sender.prepare(cloud);
     if ((i & 255) == 0) plan.check_cancelled();
   }
-  drain(sink, count, period_ns);
+  drain(sink, count, period_ns, plan.drain_quiet);
   const std::vector<Record> records = sink.take();
 
   std::vector<char> seen(count, 0);
@@ -788,12 +805,12 @@ void warm_up(Sender& sender, Sink& sink, const msg::PointCloud& cloud, const Pla
     sender.send();
     std::this_thread::sleep_for(kWarmupPeriod);
   }
-  for (int i = 0; i < kWarmupMessages; ++i) {
+  for (int i = 0; i < plan.warmup_messages; ++i) {
     sender.prepare(cloud);
     sender.send();
     std::this_thread::sleep_for(kWarmupPeriod);
   }
-  drain(sink, kWarmupMessages + 1, 0);
+  drain(sink, static_cast<uint64_t>(plan.warmup_messages) + 1, 0, plan.drain_quiet);
   sink.take();
 }
 
@@ -821,7 +838,7 @@ void run_case(const std::string& case_id, Sender& sender, Sink& sink, const Plan
                                               static_cast<uint64_t>(rate * plan.ladder_step_s));
         TransportStep step = run_step(case_id, sender, sink, cloud, rate_text(rate), rate, count, plan);
         report.sweep.push_back(step);
-        if (!step.sustainable) {
+        if (!step.sustainable && plan.retry_failed_step) {
           print_step(out, step, " (retrying once)");
           step = run_step(case_id, sender, sink, cloud, rate_text(rate), rate, count, plan);
           report.sweep.push_back(step);
@@ -893,10 +910,11 @@ std::vector<std::string> deserialisation_findings(uint64_t repetitions) {
 
 // What TopicPublisher::publish pays per sample for lock-step accounting:
 // DdsWriter::matched_readers() builds a vector of RemoteEndpoint with printed GUIDs.
-std::string matched_readers_finding(uint32_t domain_id, const core::TransportSpec& transport) {
+std::string matched_readers_finding(uint32_t domain_id, const core::TransportSpec& transport,
+                                    const core::QoS& qos) {
   core::runtime::DdsDomain probe(domain_id, transport, "bench_transport/probe",
                                  core::runtime::participant_user_data("localhost", "probe", getpid()));
-  auto writer = probe.create_writer(kCloudTopic, core::type_info<msg::PointCloud>(), kBenchQoS);
+  auto writer = probe.create_writer(kCloudTopic, core::type_info<msg::PointCloud>(), qos);
   const auto deadline = Clock::now() + std::chrono::seconds(10);
   while (!writer->has_matched_readers() && Clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -915,6 +933,57 @@ std::string matched_readers_finding(uint32_t domain_id, const core::TransportSpe
          " µs with 1 matched reader: a vector of RemoteEndpoint with ostringstream-printed GUIDs) "
          "on every sample sent to another process, under the channel's dds_mutex (" +
          std::to_string(matched / (2 * kCalls)) + " matched reader)";
+}
+
+// The floor of any delivery to another thread, without the framework: a
+// stamp pushed under a mutex and a condition_variable notify, as
+// Executor::post_message does, to a thread that sleeps between messages.
+std::string handoff_finding(double rate_hz, uint64_t count) {
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<TimeNs> queue;
+  bool done = false;
+  std::vector<TimeNs> latencies;
+  latencies.reserve(count);
+  std::thread consumer([&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      wake.wait(lock, [&] { return done || !queue.empty(); });
+      const TimeNs now = steady_ns();
+      while (!queue.empty()) {
+        latencies.push_back(now - queue.front());
+        queue.pop_front();
+      }
+      if (done) return;
+    }
+  });
+  std::vector<TimeNs> notify_ns;
+  const auto period_ns = static_cast<TimeNs>(1e9 / rate_hz);
+  const TimeNs start = steady_ns() + 1'000'000;
+  for (uint64_t i = 0; i < count; ++i) {
+    wait_until_ns(start + static_cast<TimeNs>(i) * period_ns);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      queue.push_back(steady_ns());
+    }
+    const TimeNs before = steady_ns();
+    wake.notify_one();
+    notify_ns.push_back(steady_ns() - before);
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+  }
+  wake.notify_one();
+  consumer.join();
+  std::sort(latencies.begin(), latencies.end());
+  std::sort(notify_ns.begin(), notify_ns.end());
+  return "bare thread hand-off, no framework (mutex + condition_variable to a sleeping thread, as "
+         "Executor::post_message), " + rate_text(rate_hz) + " x " + std::to_string(count) +
+         ": p50 " + latency_text(percentile(latencies, 0.5) / 1e3) + ", p99 " +
+         latency_text(percentile(latencies, 0.99) / 1e3) + "; notify_one() itself p50 " +
+         latency_text(percentile(notify_ns, 0.5) / 1e3) +
+         ": the floor of the in-process case on this machine";
 }
 
 // ---------------------------------------------------------------------------
@@ -1022,7 +1091,7 @@ std::string machine_text() {
 }
 
 void write_json(const std::string& path, const TransportBenchReport& report, const RunInfo& info,
-                const Plan& plan, uint32_t domain_id, bool quick) {
+                const Plan& plan, const TransportBenchOptions& options) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("bench: cannot write JSON file '" + path + "'");
   auto step_json = [](const TransportStep& s) {
@@ -1040,9 +1109,10 @@ void write_json(const std::string& path, const TransportBenchReport& report, con
   out << "{\n  \"benchmark\": \"flisp bench transport\",\n  \"date\": \"" << info.date_utc
       << "\",\n  \"machine\": \"" << json_escape(info.machine) << "\",\n  \"load_average_start\": \""
       << json_escape(info.load_start) << "\",\n  \"load_average_end\": \""
-      << json_escape(info.load_end) << "\",\n  \"quick\": " << (quick ? "true" : "false")
-      << ",\n  \"messages_per_fixed_step\": " << plan.messages << ",\n  \"domain_id\": " << domain_id
-      << ",\n  \"qos\": \"" << json_escape(core::to_string(kBenchQoS)) << "\",\n  \"table\": [\n";
+      << json_escape(info.load_end) << "\",\n  \"quick\": " << (options.quick ? "true" : "false")
+      << ",\n  \"messages_per_fixed_step\": " << plan.messages
+      << ",\n  \"domain_id\": " << options.domain_id << ",\n  \"qos\": \""
+      << json_escape(core::to_string(bench_qos(options.depth))) << "\",\n  \"table\": [\n";
   for (std::size_t i = 0; i < report.table.size(); ++i) {
     out << "    " << step_json(report.table[i]) << (i + 1 < report.table.size() ? ",\n" : "\n");
   }
@@ -1108,6 +1178,9 @@ std::string TransportBenchOptions::validate() const {
     return "messages " + std::to_string(messages) +
            " is out of range: use 2..1000000 messages per fixed-rate step (--messages N)";
   }
+  if (depth == 0 || depth > 1000) {
+    return "depth " + std::to_string(depth) + " is out of range: use 1..1000 (--depth N)";
+  }
   if (self_command.empty()) {
     return "self_command is empty: the child sink roles need the program to re-execute";
   }
@@ -1143,6 +1216,9 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     plan.ladder_hz.assign(kQuickLadder_hz.begin(), kQuickLadder_hz.end());
     plan.ladder_step_s = kQuickLadderStep_s;
     plan.ladder_min_messages = kQuickLadderMinMessages;
+    plan.retry_failed_step = false;
+    plan.drain_quiet = kQuickDrainQuietMin;
+    plan.warmup_messages = kQuickWarmupMessages;
   } else {
     plan.ladder_hz.assign(kFullLadder_hz.begin(), kFullLadder_hz.end());
   }
@@ -1151,12 +1227,13 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   IgnoreSigpipe ignore_sigpipe;
   ShmCleanup shm_cleanup;
   RunInfo info{utc_now(), machine_text(), read_first_line("/proc/loadavg"), ""};
-  const core::Deployment deployment = bench_deployment(options.domain_id);
+  const core::Deployment deployment = bench_deployment(options.domain_id, options.depth);
+  const core::QoS qos = bench_qos(options.depth);
 
   out << "# flisp bench transport\n\n"
       << "date " << info.date_utc << "; machine: " << info.machine << "; load average "
       << info.load_start << "\n"
-      << "flisp::msg::PointCloud, data of 1 KiB and 1 MiB; port QoS " << core::to_string(kBenchQoS)
+      << "flisp::msg::PointCloud, data of 1 KiB and 1 MiB; port QoS " << core::to_string(qos)
       << "; DDS domain " << options.domain_id << "; transport: shared memory "
       << (deployment.transport.shm_segment_bytes >> 20) << " MiB segment + UDP on 127.0.0.1\n"
       << plan.messages << " messages at 10 Hz and at 20 Hz, then a rate ladder ("
@@ -1168,7 +1245,8 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   TransportBenchReport report;
   auto child_argv = [&](const std::string& role) {
     std::vector<std::string> argv = options.self_command;
-    argv.insert(argv.end(), {"--role", role, "--domain", std::to_string(options.domain_id)});
+    argv.insert(argv.end(), {"--role", role, "--domain", std::to_string(options.domain_id),
+                             "--depth", std::to_string(options.depth)});
     return argv;
   };
 
@@ -1192,7 +1270,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     process.start();
     FrameworkSender sender;
     run_case("framework", sender, child, plan, report, out);
-    matched_readers_line = matched_readers_finding(options.domain_id, deployment.transport);
+    matched_readers_line = matched_readers_finding(options.domain_id, deployment.transport, qos);
     process.stop();
     if (child.quit() != 0) throw std::runtime_error("bench: the framework sink child failed");
   }
@@ -1201,7 +1279,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   {
     ChildSink child(child_argv("raw-sink"), "raw DDS sink child");
     child.wait_ready();
-    RawWriter writer(options.domain_id, deployment.transport);
+    RawWriter writer(options.domain_id, deployment.transport, qos);
     writer.wait_matched(plan.cancelled);
     RawSender sender(writer);
     run_case("raw_dds", sender, child, plan, report, out);
@@ -1221,9 +1299,10 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
         latency_text(raw->send_call_p50_us) + " (both serialise and hand the sample to shared memory)");
     report.findings.push_back(
         "one-way latency, " + size_label(bytes) + " at 10 Hz (p50): framework " +
-        latency_text(fw->p50_us) + " vs raw " + latency_text(raw->p50_us) + ": the framework adds " +
-        latency_text(std::max(0.0, fw->p50_us - raw->p50_us)) + " p50, " +
-        latency_text(std::max(0.0, fw->p99_us - raw->p99_us)) + " p99");
+        latency_text(fw->p50_us) + " vs raw " + latency_text(raw->p50_us) + ": framework − raw = " +
+        signed_latency_text(fw->p50_us - raw->p50_us) + " p50, " +
+        signed_latency_text(fw->p99_us - raw->p99_us) + " p99 (p99 of " +
+        std::to_string(fw->received) + " samples is noisy here)");
   }
   if (const TransportStep* inproc = find_row(report, "in_process", kib, "10 Hz")) {
     report.findings.push_back(
@@ -1234,7 +1313,23 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   }
   if (const TransportStep* inproc = find_row(report, "in_process", mib, "10 Hz")) {
     report.findings.push_back("in-process 1 MiB p50 " + latency_text(inproc->p50_us) +
+                              ", publish call p50 " + latency_text(inproc->send_call_p50_us) +
                               ": no serialisation or copy on this path (size-independent)");
+  }
+  report.findings.push_back(options.quick ? handoff_finding(20.0, 10) : handoff_finding(10.0, 50));
+  for (const uint32_t bytes : kSizes) {
+    const TransportStep* fw = find_row(report, "framework", bytes, "max");
+    const TransportStep* raw = find_row(report, "raw_dds", bytes, "max");
+    if (fw == nullptr || raw == nullptr) continue;
+    report.findings.push_back(
+        "highest sustained rate, " + size_label(bytes) + ": framework " +
+        rate_text(fw->sustainable ? fw->target_hz : 0.0) + " vs raw " +
+        rate_text(raw->sustainable ? raw->target_hz : 0.0) + " (ladder step). Between processes "
+        "the framework's listener moves each sample at once from the DDS history (depth " +
+        std::to_string(qos.depth) + " + " +
+        std::to_string(core::runtime::kReaderExtraSamples) + " slots) into the executor queue (" +
+        std::to_string(qos.depth) + " slots, oldest dropped), and a second thread must be "
+        "scheduled per sample; raw code takes from the history on the listener thread");
   }
   for (const std::string& line : deserialisation_findings(options.quick ? 30 : 300)) {
     report.findings.push_back(line);
@@ -1271,7 +1366,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
       << " (other work on this machine affects the figures)\n";
 
   if (!options.json_file.empty()) {
-    write_json(options.json_file, report, info, plan, options.domain_id, options.quick);
+    write_json(options.json_file, report, info, plan, options);
     out << "JSON written to " << options.json_file << "\n";
   }
   const int clean_status = shm_cleanup.clean();
@@ -1283,16 +1378,17 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   return report;
 }
 
-int run_transport_sink(SinkKind kind, uint32_t domain_id, const std::function<bool()>& cancelled) {
+int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth,
+                       const std::function<bool()>& cancelled) {
   IgnoreSigpipe ignore_sigpipe;  // a vanished parent must end the loop, not the process
-  const core::Deployment deployment = bench_deployment(domain_id);
+  const core::Deployment deployment = bench_deployment(domain_id, depth);
   std::unique_ptr<core::runtime::Process> process;
   std::unique_ptr<RawReader> raw;
   if (kind == SinkKind::kFramework) {
     process = std::make_unique<core::runtime::Process>(deployment, "sink");
     process->start();
   } else {
-    raw = std::make_unique<RawReader>(domain_id, deployment.transport);
+    raw = std::make_unique<RawReader>(domain_id, deployment.transport, bench_qos(depth));
   }
   if (!write_all(STDOUT_FILENO, "@ready\n")) return 1;
 

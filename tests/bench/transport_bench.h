@@ -12,6 +12,9 @@
 //      a child (`--role raw-sink`) with the framework's own QoS
 //      (core/runtime/dds_settings.h) and type support: the baseline.
 //
+// The measured port is reliable, volatile, KEEP_LAST `depth` (default 4) and
+// queued, on both sides and in all three cases.
+//
 // Each case and size is run at 10 Hz and 20 Hz for `messages` messages, then
 // at rising rates (a ladder up to 100 kHz) until a step loses messages or the
 // sender cannot reach 90% of the rate; the last step without loss is the
@@ -38,6 +41,9 @@ struct TransportBenchOptions {
   bool quick = false;          ///< short smoke run (< 30 s): 10 messages a step, coarse ladder
   uint64_t messages = 0;       ///< messages per fixed-rate step; 0: 200 (quick: 10)
   uint32_t domain_id = 90;     ///< DDS domain of the benchmark's participants, 0..232
+  /// History and input-queue depth of the measured port on both sides (framework
+  /// and raw alike), 1..1000; 4 as the demo's cloud monitor.
+  uint32_t depth = 4;
   std::string json_file;       ///< "" or where to write the results as JSON
   /// How to run this program's sink roles: the program and the arguments that
   /// precede `--role ...`, e.g. {"/proc/self/exe", "bench", "transport"}.
@@ -94,7 +100,8 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
 /// The child roles (`--role sink` / `--role raw-sink`): runs the sink until
 /// "quit" or end of stdin, answering commands on stdout. Returns the exit status.
 enum class SinkKind { kFramework, kRawDds };
-int run_transport_sink(SinkKind kind, uint32_t domain_id, const std::function<bool()>& cancelled);
+int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth,
+                       const std::function<bool()>& cancelled);
 
 /// The Markdown table of a report (also part of what run_transport_bench prints).
 std::string markdown_table(const TransportBenchReport& report);

@@ -2,12 +2,12 @@
 // hand-made big-endian buffers, and malformed input.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <cstdint>
-#include <cstring>
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -42,7 +42,8 @@ template <class Msg>
 Bytes serialize_big_endian(const Msg& message) {
   std::vector<char> buffer(Msg::getCdrSerializedSize(message) + 4);
   eprosima::fastcdr::FastBuffer fast_buffer(buffer.data(), buffer.size());
-  eprosima::fastcdr::Cdr cdr(fast_buffer, eprosima::fastcdr::Cdr::BIG_ENDIANNESS, eprosima::fastcdr::Cdr::DDS_CDR);
+  eprosima::fastcdr::Cdr cdr(fast_buffer, eprosima::fastcdr::Cdr::BIG_ENDIANNESS,
+                             eprosima::fastcdr::Cdr::DDS_CDR);
   cdr.serialize_encapsulation();
   message.serialize(cdr);
   return Bytes(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(cdr.getSerializedDataLength()));
@@ -218,7 +219,8 @@ TEST_CASE("Imu decodes quaternion, vectors and covariance arrays", "[introspecti
   for (std::size_t i = 0; i < 9; ++i) {
     const std::string index = "[" + std::to_string(i) + "]";
     CHECK(at(value, "orientation_covariance" + index).as_double() == imu.orientation_covariance()[i]);
-    CHECK(at(value, "angular_velocity_covariance" + index).as_double() == imu.angular_velocity_covariance()[i]);
+    CHECK(at(value, "angular_velocity_covariance" + index).as_double() ==
+          imu.angular_velocity_covariance()[i]);
     CHECK(at(value, "linear_acceleration_covariance" + index).as_double() ==
           imu.linear_acceleration_covariance()[i]);
   }
@@ -243,7 +245,8 @@ TEST_CASE("Path decodes a sequence of nested structs", "[introspection][cdr]") {
   REQUIRE(at(value, "poses").elements().size() == 5);
   for (int i = 0; i < 5; ++i) {
     const std::string pose = "poses[" + std::to_string(i) + "]";
-    check_header(at(value, pose + ".header"), i, "frame" + std::to_string(i), static_cast<std::uint32_t>(100 + i));
+    check_header(at(value, pose + ".header"), i, "frame" + std::to_string(i),
+                 static_cast<std::uint32_t>(100 + i));
     CHECK(at(value, pose + ".pose.position.x").as_double() == i * 1.25);
     CHECK(at(value, pose + ".pose.position.y").as_double() == -i * 0.5);
     CHECK(at(value, pose + ".pose.position.z").as_double() == 0.0);
@@ -287,7 +290,8 @@ TEST_CASE("ComponentHealth decodes enums, strings and 64-bit counters", "[intros
 
 TEST_CASE("PoseWithCovarianceStamped decodes its 36-element array", "[introspection][cdr]") {
   msg::PoseWithCovarianceStamped pose = make_pose();
-  const fi::Value value = decode<msg::PoseWithCovarianceStamped>(serialize<msg::PoseWithCovarianceStampedPubSubType>(pose));
+  const fi::Value value =
+      decode<msg::PoseWithCovarianceStamped>(serialize<msg::PoseWithCovarianceStampedPubSubType>(pose));
   check_header(at(value, "header"), 3, "map", 11);
   CHECK(at(value, "pose.position.x").as_double() == 1.5);
   CHECK(at(value, "pose.position.y").as_double() == -2.25);
@@ -336,11 +340,14 @@ TEST_CASE("big-endian Fast CDR output decodes to the same values", "[introspecti
   REQUIRE(big[1] == 0x00);
   REQUIRE(little[1] == 0x01);
   const fi::RenderOptions all{0, false};
-  CHECK(fi::to_json(decode<msg::ComponentHealth>(big), all) == fi::to_json(decode<msg::ComponentHealth>(little), all));
+  CHECK(fi::to_json(decode<msg::ComponentHealth>(big), all) ==
+        fi::to_json(decode<msg::ComponentHealth>(little), all));
 
   msg::PoseWithCovarianceStamped pose = make_pose();
   CHECK(fi::to_json(decode<msg::PoseWithCovarianceStamped>(serialize_big_endian(pose)), all) ==
-        fi::to_json(decode<msg::PoseWithCovarianceStamped>(serialize<msg::PoseWithCovarianceStampedPubSubType>(pose)), all));
+        fi::to_json(
+            decode<msg::PoseWithCovarianceStamped>(serialize<msg::PoseWithCovarianceStampedPubSubType>(pose)),
+            all));
 }
 
 TEST_CASE("a hand-made big-endian buffer decodes with CDR alignment", "[introspection][cdr]") {
@@ -355,7 +362,7 @@ TEST_CASE("a hand-made big-endian buffer decodes with CDR alignment", "[introspe
       0xab, 0x00, 0x00, 0x00,                          // a, pad to 4
       0x01, 0x02, 0x03, 0x04,                          // b
       0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xfe,  // c = -2 (offset 8: already aligned)
-      0x00, 0x00, 0x00, 0x03, 'h', 'i', 0x00,          // s = "hi"
+      0x00, 0x00, 0x00, 0x03, 'h',  'i',  0x00,        // s = "hi"
       0x00,                                            // pad to 2
       0x80, 0x00,                                      // d = -32768
       0x00, 0x00, 0x00, 0x00, 0x00, 0x00,              // pad to 8 (offset 32)
@@ -396,7 +403,7 @@ TEST_CASE("typedefs, arrays of arrays, bounded types, inheritance and wide text"
       0x02, 0x00, 0x00, 0x00,                          // wide: 2 characters
       0xe9, 0x00, 0x00, 0x00, 0x00, 0xf6, 0x01, 0x00,  // U+00E9, U+1F600
       0x41, 0x00, 0x00, 0x00,                          // w = 'A'
-      0x05, 0x00, 0x00, 0x00, 'a', 'b', 'c', 'd', 0x00,
+      0x05, 0x00, 0x00, 0x00, 'a',  'b',  'c',  'd',  0x00,
   };
   const fi::Value value = fi::decode_cdr(types, "S", bytes.data(), bytes.size());
   CHECK(at(value, "id").as_uint() == 7);
@@ -411,7 +418,8 @@ TEST_CASE("typedefs, arrays of arrays, bounded types, inheritance and wide text"
 }
 
 TEST_CASE("recursive types decode up to the depth limit", "[introspection][cdr]") {
-  const fi::TypeTable types = fi::parse_idl("struct Node; struct Node { octet tag; sequence<Node> children; };");
+  const fi::TypeTable types =
+      fi::parse_idl("struct Node; struct Node { octet tag; sequence<Node> children; };");
   // A chain of `levels` nodes, each with one child except the last.
   const auto chain = [](int levels) {
     Bytes bytes = {0x00, 0x01, 0x00, 0x00};
@@ -427,8 +435,9 @@ TEST_CASE("recursive types decode up to the depth limit", "[introspection][cdr]"
   CHECK(at(value, "children[0].children[0].children[0].tag").as_uint() == 3);
   // Each level is a struct and a sequence.
   const Bytes deep = chain(40);
-  CHECK_THROWS_WITH(fi::decode_cdr(types, "Node", deep.data(), deep.size(), fi::DecodeOptions{20}),
-                    Catch::StartsWith("Node.children[0].children[0]") && Catch::Contains("nesting deeper than 20 levels"));
+  CHECK_THROWS_WITH(
+      fi::decode_cdr(types, "Node", deep.data(), deep.size(), fi::DecodeOptions{20}),
+      Catch::StartsWith("Node.children[0].children[0]") && Catch::Contains("nesting deeper than 20 levels"));
   CHECK_NOTHROW(fi::decode_cdr(types, "Node", deep.data(), deep.size(), fi::DecodeOptions{100}));
 }
 
@@ -452,9 +461,9 @@ TEST_CASE("malformed buffers fail with field path and offset", "[introspection][
     Bytes bad = good;
     const std::size_t name = find_string(bad, "intensity");
     put_u32_le(bad, name - 4, 0xffffffff);
-    CHECK(decode_error<msg::PointCloud>(bad) == "PointCloud.fields[2].name: string length 4294967295 exceeds remaining " +
-                                                    std::to_string(bad.size() - name) + " bytes at offset " +
-                                                    std::to_string(name - 4));
+    CHECK(decode_error<msg::PointCloud>(bad) ==
+          "PointCloud.fields[2].name: string length 4294967295 exceeds remaining " +
+              std::to_string(bad.size() - name) + " bytes at offset " + std::to_string(name - 4));
   }
   SECTION("sequence count beyond the buffer") {
     Bytes bad = good;
@@ -469,14 +478,16 @@ TEST_CASE("malformed buffers fail with field path and offset", "[introspection][
     const std::size_t datatype = find_string(bad, "x") + 8;  // "x\0", pad to 4, offset
     put_u32_le(bad, datatype, 8);
     CHECK(decode_error<msg::PointCloud>(bad) ==
-          "PointCloud.fields[0].datatype: value 8 is not an enumerator of flisp::msg::PointFieldType at offset " +
+          "PointCloud.fields[0].datatype: value 8 is not an enumerator of flisp::msg::PointFieldType at "
+          "offset " +
               std::to_string(datatype));
   }
   SECTION("boolean neither 0 nor 1") {
     Bytes bad = good;
     bad.back() = 2;
-    CHECK(decode_error<msg::PointCloud>(bad) == "PointCloud.is_dense: boolean byte 2 is neither 0 nor 1 at offset " +
-                                                    std::to_string(bad.size() - 1));
+    CHECK(decode_error<msg::PointCloud>(bad) ==
+          "PointCloud.is_dense: boolean byte 2 is neither 0 nor 1 at offset " +
+              std::to_string(bad.size() - 1));
   }
   SECTION("every truncation fails") {
     for (std::size_t size = 0; size < good.size(); ++size) {
@@ -484,7 +495,8 @@ TEST_CASE("malformed buffers fail with field path and offset", "[introspection][
       CHECK_THROWS_AS(decode<msg::PointCloud>(truncated), fi::DecodeError);
     }
     CHECK(decode_error<msg::PointCloud>(Bytes(good.begin(), good.end() - 1)) ==
-          "PointCloud.is_dense: boolean needs 1 bytes, 0 remain at offset " + std::to_string(good.size() - 1));
+          "PointCloud.is_dense: boolean needs 1 bytes, 0 remain at offset " +
+              std::to_string(good.size() - 1));
   }
   SECTION("trailing bytes are ignored") {
     Bytes padded = good;
@@ -501,12 +513,13 @@ TEST_CASE("bounds, mutable structs and unknown types are rejected", "[introspect
   const Bytes long_name = {0x00, 0x01, 0x00, 0x00, 0x05, 0x00, 0x00, 0x00, 'a', 'b', 'c', 'd', 0x00};
   CHECK_THROWS_WITH(fi::decode_cdr(types, "Bounded", long_name.data(), long_name.size()),
                     "Bounded.name: string of 4 characters exceeds its bound 3 at offset 4");
-  const Bytes long_data = {0x00, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
-                           0x03, 0x00, 0x00, 0x00, 0x01, 0x02, 0x03};
+  const Bytes long_data = {0x00, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x00, 0x00,
+                           0x00, 0x00, 0x03, 0x00, 0x00, 0x00, 0x01, 0x02, 0x03};
   CHECK_THROWS_WITH(fi::decode_cdr(types, "Bounded", long_data.data(), long_data.size()),
                     "Bounded.data: sequence count 3 exceeds its bound 2 at offset 12");
   const Bytes x = {0x00, 0x01, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00};
-  CHECK_THROWS_WITH(fi::decode_cdr(types, "Mutable", x.data(), x.size()),
-                    "Mutable: struct Mutable is @mutable; its parameter-list encoding is not supported at offset 4");
+  CHECK_THROWS_WITH(
+      fi::decode_cdr(types, "Mutable", x.data(), x.size()),
+      "Mutable: struct Mutable is @mutable; its parameter-list encoding is not supported at offset 4");
   CHECK_THROWS_AS(fi::decode_cdr(types, "Missing", x.data(), x.size()), std::invalid_argument);
 }

@@ -3,9 +3,9 @@
 // anything else. Run once under -fsanitize=address,undefined as well.
 #include <catch2/catch.hpp>
 
+#include <fastdds/rtps/common/SerializedPayload.h>
 #include <chrono>
 #include <cstdint>
-#include <fastdds/rtps/common/SerializedPayload.h>
 #include <memory>
 #include <random>
 #include <string>
@@ -149,10 +149,12 @@ void mutate(Bytes& bytes, std::mt19937_64& rng) {
       case 3:  // truncate
         bytes.resize(size == 0 ? 0 : rng() % size);
         break;
-      case 4:  // insert random bytes
-        bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(size == 0 ? 0 : rng() % size), 1 + rng() % 8,
-                     static_cast<std::uint8_t>(rng()));
+      case 4: {  // insert random bytes (one rng() per statement: argument order is unspecified)
+        const std::size_t at = size == 0 ? 0 : rng() % size;
+        const std::size_t count = 1 + rng() % 8;
+        bytes.insert(bytes.begin() + static_cast<std::ptrdiff_t>(at), count, static_cast<std::uint8_t>(rng()));
         break;
+      }
       case 5:  // erase a range
         if (size != 0) {
           const std::size_t start = rng() % size;
@@ -208,15 +210,16 @@ TEST_CASE("mutated real messages decode or throw DecodeError", "[introspection][
   CHECK(values + errors == 100000);
 }
 
-TEST_CASE("mutated IDL parses or throws IdlError, and its types decode random bytes", "[introspection][fuzz]") {
+TEST_CASE("mutated IDL parses or throws IdlError, and its types decode random bytes",
+          "[introspection][fuzz]") {
   std::vector<std::string> texts;
   for (const flisp::core::TypeInfo& info : flisp::core::registered_types()) texts.emplace_back(info.idl_text);
   REQUIRE_FALSE(texts.empty());
-  static const char* const kTokens[] = {"{",   "}",  ";",      "<",      ">",        ">>", "::",        "@key ",
-                                        "[",   "]",  "[0]",    "[4]",    "struct ",  "module ",   "sequence<",
-                                        ",",   "(",  ")",      "-",      "0x",       "1",         "4294967296",
-                                        "//",  "/*", "\"",     "'",      "#",        "typedef ", "long ",
-                                        "enum ", "const ", "string<", "@optional ", "struct N; ", "unsigned "};
+  static const char* const kTokens[] = {
+      "{",        "}",     ";",     "<",          ">",       ">>",         "::",         "@key ",    "[",
+      "]",        "[0]",   "[4]",   "struct ",    "module ", "sequence<",  ",",          "(",        ")",
+      "-",        "0x",    "1",     "4294967296", "//",      "/*",         "\"",         "'",        "#",
+      "typedef ", "long ", "enum ", "const ",     "string<", "@optional ", "struct N; ", "unsigned "};
   std::mt19937_64 rng(kSeed + 1);
   std::size_t parsed = 0;
   std::size_t rejected = 0;

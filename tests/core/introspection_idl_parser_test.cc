@@ -238,7 +238,8 @@ TEST_CASE("lookups of missing names", "[introspection][idl]") {
 
 TEST_CASE("errors name line, column and what was expected", "[introspection][idl]") {
   CHECK(parse_error("struct S {\n  long x\n};") == "idl:3:1: expected ';' after member 'x', found '}'");
-  CHECK(parse_error("struct S { long x; }") == "idl:1:21: expected ';' after struct 'S', found the end of the text");
+  CHECK(parse_error("struct S { long x; }") ==
+        "idl:1:21: expected ';' after struct 'S', found the end of the text");
   CHECK(parse_error("module m {\n  struct S { Foo x; };\n};") ==
         "idl:2:14: unknown name 'Foo' (looked for m::Foo, Foo)");
   CHECK(parse_error("struct S { long x; short x; };") == "idl:1:26: duplicate member 'x' in struct 'S'");
@@ -251,10 +252,14 @@ TEST_CASE("errors name line, column and what was expected", "[introspection][idl
   CHECK(parse_error("struct S { map<long, long> m; };") == "idl:1:12: type 'map' is not supported");
   CHECK(parse_error("struct S {};") == "idl:1:8: struct 'S' has no members; empty structs are not supported");
   CHECK(parse_error("struct S { S self; };") ==
-        "idl:1:14: member 'self' has incomplete type 'S' (before its definition ends only sequence<S> may be used)");
-  CHECK(parse_error("struct N;\nstruct S { long x; };") == "idl:1:8: struct 'N' is forward-declared but never defined");
-  CHECK(parse_error("struct S { long x[0]; };") == "idl:1:19: array dimension must be between 1 and 4294967295, got 0");
-  CHECK(parse_error("const octet O = 256;") == "idl:1:17: value 256 of constant 'O' is out of range for octet");
+        "idl:1:14: member 'self' has incomplete type 'S' (before its definition ends only sequence<S> may be "
+        "used)");
+  CHECK(parse_error("struct N;\nstruct S { long x; };") ==
+        "idl:1:8: struct 'N' is forward-declared but never defined");
+  CHECK(parse_error("struct S { long x[0]; };") ==
+        "idl:1:19: array dimension must be between 1 and 4294967295, got 0");
+  CHECK(parse_error("const octet O = 256;") ==
+        "idl:1:17: value 256 of constant 'O' is out of range for octet");
   CHECK(parse_error("const long N = 1 / (2 - 2);") == "idl:1:18: division by zero in constant expression");
   CHECK(parse_error("struct S { long x; };\nmodule m { };\nstruct S { long y; };") ==
         "idl:3:8: 'S' is already declared at idl:1:8");
@@ -267,9 +272,11 @@ TEST_CASE("errors name line, column and what was expected", "[introspection][idl
   CHECK(parse_error("module m { struct S { long x; }; };\nstruct T { m::S::x y; };") ==
         "idl:2:12: unknown name 'm::S::x' (looked for m::S::x)");
   CHECK(parse_error("const long N = 3;\nstruct S { N x; };") == "idl:2:12: 'N' is a constant, not a type");
-  CHECK(parse_error("struct S { sequence<long x; };") == "idl:1:26: expected '>' closing 'sequence<', found 'x'");
+  CHECK(parse_error("struct S { sequence<long x; };") ==
+        "idl:1:26: expected '>' closing 'sequence<', found 'x'");
   CHECK(parse_error("struct S { long x; }; # late") == "idl:1:23: unexpected character '#'");
-  CHECK(parse_error("struct S { unsigned x; };") == "idl:1:21: expected 'short' or 'long' after 'unsigned', found 'x'");
+  CHECK(parse_error("struct S { unsigned x; };") ==
+        "idl:1:21: expected 'short' or 'long' after 'unsigned', found 'x'");
   CHECK(parse_error("@extensibility(SOMETIMES) struct S { long x; };") ==
         "idl:1:1: unknown extensibility 'SOMETIMES' (expected FINAL, APPENDABLE or MUTABLE)");
   CHECK(parse_error("module a { module b { struct S { long x; };") ==

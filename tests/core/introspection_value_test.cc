@@ -64,9 +64,11 @@ TEST_CASE("find walks field names and indices", "[introspection][value]") {
 TEST_CASE("malformed paths throw, even below a missing field", "[introspection][value]") {
   const Value value = sample();
   CHECK_THROWS_WITH(value.find("a..b"), "malformed field path 'a..b': expected a field name at character 3");
-  CHECK_THROWS_WITH(value.find("poses[x]"), "malformed field path 'poses[x]': expected an index at character 7");
+  CHECK_THROWS_WITH(value.find("poses[x]"),
+                    "malformed field path 'poses[x]': expected an index at character 7");
   CHECK_THROWS_WITH(value.find("poses[1"), "malformed field path 'poses[1': expected ']' at character 8");
-  CHECK_THROWS_WITH(value.find("missing.x y"), "malformed field path 'missing.x y': expected '.' or '[' at character 10");
+  CHECK_THROWS_WITH(value.find("missing.x y"),
+                    "malformed field path 'missing.x y': expected '.' or '[' at character 10");
   CHECK_THROWS_WITH(value.find(".x"), "malformed field path '.x': expected a field name at character 1");
   CHECK_THROWS_WITH(value.find("x."), "malformed field path 'x.': expected a field name at character 3");
 }
@@ -120,7 +122,8 @@ TEST_CASE("to_yaml prints like ros2 topic echo", "[introspection][value]") {
 TEST_CASE("to_yaml truncates arrays and can show bytes", "[introspection][value]") {
   std::vector<Value> many;
   for (int i = 0; i < 20; ++i) many.push_back(Value::from_int(i));
-  const Value value = Value::from_struct({{"many", Value::from_array(many)}, {"data", Value::from_bytes({9, 8, 7})}});
+  const Value value =
+      Value::from_struct({{"many", Value::from_array(many)}, {"data", Value::from_bytes({9, 8, 7})}});
   CHECK(fi::to_yaml(value, fi::RenderOptions{2, false}) ==
         "many:\n"
         "- 0\n"
@@ -153,10 +156,10 @@ TEST_CASE("to_yaml quotes strings that would read back differently", "[introspec
 }
 
 TEST_CASE("special floats", "[introspection][value]") {
-  const Value value = Value::from_array({Value::from_double(std::nan("")),
-                                         Value::from_double(std::numeric_limits<double>::infinity()),
-                                         Value::from_double(-std::numeric_limits<double>::infinity()),
-                                         Value::from_double(1.5e-7), Value::from_float(3.4e38f), Value::from_double(-0.0)});
+  const Value value = Value::from_array(
+      {Value::from_double(std::nan("")), Value::from_double(std::numeric_limits<double>::infinity()),
+       Value::from_double(-std::numeric_limits<double>::infinity()), Value::from_double(1.5e-7),
+       Value::from_float(3.4e38f), Value::from_double(-0.0)});
   CHECK(fi::to_yaml(value) == "- .nan\n- .inf\n- -.inf\n- 1.5e-07\n- 3.4e+38\n- -0.0\n");
   CHECK(fi::to_json(value) == "[\"NaN\",\"Infinity\",\"-Infinity\",1.5e-07,3.4e+38,-0.0]");
 }
@@ -169,7 +172,8 @@ TEST_CASE("to_json is compact and valid", "[introspection][value]") {
         "\"grid\":[[1,2],[3]],\"none\":[],\"data\":\"<3 bytes>\"}");
   CHECK(fi::to_json(Value::from_bytes({1, 2, 3}), fi::RenderOptions{2, false}) == "[1,2,\"... (1 more)\"]");
   CHECK(fi::to_json(Value::from_array({Value::from_int(1)}), fi::RenderOptions{0, true}) == "[1]");
-  CHECK(fi::to_json(Value::from_string(std::string("\x01\xff\xc3\xa9\\", 5))) == "\"\\u0001\\u00ff\xc3\xa9\\\\\"");
+  CHECK(fi::to_json(Value::from_string(std::string("\x01\xff\xc3\xa9\\", 5))) ==
+        "\"\\u0001\\u00ff\xc3\xa9\\\\\"");
   CHECK(fi::to_json(Value::from_struct({})) == "{}");
   CHECK(fi::to_yaml(Value::from_struct({})) == "{}\n");
 }

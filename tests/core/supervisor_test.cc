@@ -260,8 +260,9 @@ TEST_CASE("exit status 0 while running counts as an unexpected exit") {
   ProcessSupervisor supervisor({shell("quitter", "echo bye")}, fast_options(output));
   Running running(supervisor);
   REQUIRE(output.wait_for("(restart 3)"));
-  CHECK(output.contains("[launch] process 'quitter' exited with status 0 while it was expected "
-                        "to run; restarting in 0.05 s (restart 1)"));
+  CHECK(
+      output.contains("[launch] process 'quitter' exited with status 0 while it was expected "
+                      "to run; restarting in 0.05 s (restart 1)"));
   supervisor.request_stop();
   const SupervisorResult result = running.join();
   CHECK(result.ok());
@@ -326,8 +327,7 @@ TEST_CASE("a child that ignores SIGTERM is killed after the stop timeout") {
   CHECK(stop_s >= 0.3);
   CHECK(stop_s < 5.0);
   CHECK(output.contains("[launch] process 'polite' stopped: was killed by signal 15 (SIGTERM)"));
-  CHECK(output.contains(
-      "[launch] process 'stubborn' did not stop within 0.3 s; sending SIGKILL"));
+  CHECK(output.contains("[launch] process 'stubborn' did not stop within 0.3 s; sending SIGKILL"));
   CHECK(output.contains("[launch] process 'stubborn' stopped: was killed by signal 9 (SIGKILL)"));
 }
 
@@ -377,10 +377,9 @@ TEST_CASE("children die when the supervising process is SIGKILLed") {
   if (supervisor_process == 0) {
     SupervisorOptions options;
     options.output = [](const std::string&) {};
-    ProcessSupervisor supervisor(
-        {shell("orphan", "echo $$ > " + pid_file + ".tmp; mv " + pid_file + ".tmp " + pid_file +
-                             "; exec sleep 30")},
-        options);
+    ProcessSupervisor supervisor({shell("orphan", "echo $$ > " + pid_file + ".tmp; mv " + pid_file +
+                                                      ".tmp " + pid_file + "; exec sleep 30")},
+                                 options);
     supervisor.run();
     _exit(0);
   }

@@ -35,8 +35,9 @@ processes:
 )";
 
 // A monitor report with a non-zero count, as launch forwards it.
-const std::regex kReport(R"(\[consumer\] \w+ \[consumer/monitor\] clouds: [1-9][0-9]* in the last period)",
-                         std::regex::icase);
+const std::regex kReport(
+    R"(\[consumer\] \w+ \[consumer/monitor\] clouds: [1-9][0-9]* in the last period)",
+    std::regex::icase);
 
 /// Pids from "[launch] started process 'NAME' (pid N" lines, in order.
 std::vector<pid_t> started_pids(const std::string& output, const std::string& name) {
@@ -90,9 +91,10 @@ TEST_CASE("launch restarts a killed process and stops everything cleanly on SIGT
 
   // SIGKILL the consumer: launch says why and restarts it, and data flows again.
   REQUIRE(kill(first_consumer, SIGKILL) == 0);
-  require_output("process 'consumer' was killed by signal 9 \\(SIGKILL\\); "
-                 "restarting in 0\\.5 s \\(restart 1\\)",
-                 30s);
+  require_output(
+      "process 'consumer' was killed by signal 9 \\(SIGKILL\\); "
+      "restarting in 0\\.5 s \\(restart 1\\)",
+      30s);
   require_output("started process 'consumer' \\(pid [0-9]+, restart 1\\)", 30s);
   const std::vector<pid_t> consumers = started_pids(launch.output(), "consumer");
   REQUIRE(consumers.size() == 2);

@@ -133,8 +133,11 @@ class FastDdsSide {
     fdds::Topic* topic =
         participant_->create_topic(topic_name, type.dds_type_name, fdds::TOPIC_QOS_DEFAULT);
     REQUIRE(topic != nullptr);
+    // RELIABLE, and TRANSIENT_LOCAL with room for every sample: a VOLATILE
+    // Cyclone reader drops samples written before the first heartbeat it sees.
     QoS qos;
-    qos.depth = depth;  // RELIABLE, VOLATILE; every sample stays until acknowledged
+    qos.durability = flisp::core::Durability::kTransientLocal;
+    qos.depth = depth;
     const std::string idl(type.idl_text);
     fdds::DataWriter* writer = publisher_->create_datawriter(
         topic, flisp::core::runtime::writer_qos(qos, std::vector<uint8_t>(idl.begin(), idl.end())));
@@ -170,8 +173,8 @@ TEST_CASE("a Cyclone DDS reader reads our Imu and 1 MiB PointCloud from Fast DDS
     fdds::DataWriter* cloud_writer =
         fast_dds.writer(cloud_type, INTEROP_CLOUD_TOPIC, INTEROP_CLOUD_COUNT);
 
-    // Both directions must be matched before writing VOLATILE samples: the
-    // Cyclone reader says so, and our writers see it.
+    // Both directions matched before writing: the Cyclone reader says so, and
+    // our writers see it.
     INFO("Cyclone reader output:\n" << reader.output());
     REQUIRE(reader.wait_for_output("INTEROP_READY", kDiscoveryTimeout));
     REQUIRE(flisp::test::wait_until(

@@ -151,6 +151,10 @@ static dds_entity_t make_reader(dds_entity_t participant, const dds_topic_descri
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
   dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  /* TRANSIENT_LOCAL: a VOLATILE Cyclone reader starts at the first heartbeat it
+   * gets from a writer and drops samples written before it, even after both
+   * sides matched (seen with the first 1 MiB cloud). */
+  dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   const dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
   dds_delete_qos(qos);
   if (reader < 0) {

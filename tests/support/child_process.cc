@@ -1,5 +1,7 @@
 #include "tests/support/child_process.h"
 
+#include "core/supervisor/shm_leftovers.h"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -124,9 +126,6 @@ void write_file(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
-void clean_dds_shared_memory() {
-  // `fastdds shm clean` (fastdds-tools) removes only segments whose owners are gone.
-  [[maybe_unused]] const int status = std::system("fastdds shm clean >/dev/null 2>&1");
-}
+void clean_dds_shared_memory() { core::supervisor::remove_unused_dds_shm_files(); }
 
 }  // namespace flisp::test

@@ -58,8 +58,7 @@ std::string make_temp_dir(const std::string& prefix);
 /// Writes `text` to `path`.
 void write_file(const std::string& path, const std::string& text);
 
-/// Removes Fast DDS shared-memory files left by processes of this test run
-/// (those whose owner process no longer exists).
+/// Removes Fast DDS shared-memory files that no live process uses.
 void clean_dds_shared_memory();
 
 }  // namespace flisp::test
