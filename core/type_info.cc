@@ -1,5 +1,8 @@
 #include "core/type_info.h"
 
+#include "core/introspection/idl_parser.h"
+#include "core/type_info_impl.h"
+
 #include <stdexcept>
 
 namespace flisp::core {
@@ -30,6 +33,11 @@ const TypeInfo& type_info_by_cpp_type(std::type_index type) {
   throw std::invalid_argument(std::string("C++ type ") + type.name() +
                               " is not a message type generated from idl/; known types: " +
                               known_type_names());
+}
+
+bool idl_struct_is_bounded(const char* idl_text, const std::string& idl_name) {
+  const introspection::TypeTable types = introspection::parse_idl(idl_text, idl_name);
+  return introspection::is_bounded(types.get_struct(idl_name));
 }
 
 DdsTypeName split_dds_type_name(const std::string& dds_type_name) {

@@ -21,6 +21,7 @@ CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& par
   sample.reserve(kMedianSamples + 1);
   const double min_sq = params.min_point_range_m * params.min_point_range_m;
   const double max_sq = params.max_point_range_m * params.max_point_range_m;
+  std::size_t until_sample = 0;
   for (std::size_t r = 0; r < cloud.rows; ++r) {
     for (std::size_t c = 0; c < cloud.cols; ++c) {
       const Eigen::Vector3f p = cloud.at(r, c);
@@ -34,7 +35,11 @@ CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& par
       }
       const double range_sq = p.cast<double>().squaredNorm();
       if (range_sq >= min_sq && range_sq <= max_sq) ++summary.in_range;
-      if ((r * cloud.cols + c) % stride == 0) sample.push_back(static_cast<float>(range_sq));
+      if (until_sample == 0) {
+        sample.push_back(static_cast<float>(range_sq));
+        until_sample = stride;
+      }
+      --until_sample;
     }
   }
   if (!sample.empty()) {

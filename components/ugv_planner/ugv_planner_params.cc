@@ -139,7 +139,6 @@ std::string UgvPlannerParams::validate() const {
           "m (above outliers.sigma_normal_m)", true);
   c.range("outliers.posterior_threshold", o.posterior_threshold, 0.0, 1.0, "", true);
   c.range("outliers.min_error_m", o.min_error_m, 0.0, 100.0, "m");
-  c.range("outliers.min_correction_m", o.min_correction_m, 0.0, 100.0, "m");
   c.count("outliers.min_path_points", o.min_path_points, 5, 100000);
 
   c.range("floor.strip_half_width_m", floor.strip_half_width_m, 0.0, 20.0, "m", true);

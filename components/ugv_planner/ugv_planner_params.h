@@ -122,10 +122,10 @@ struct OutlierParams {
   double sigma_outlier_m = 0.5;      ///< sigma_o
   double posterior_threshold = 0.3;  ///< theta: P(S_o | eps) above this is an outlier
   /// Only errors |eps| above this are corrected (prototype: 0.05 m; with the default
-  /// sigmas and prior the posterior passes 0.3 only above about 0.21 m anyway).
+  /// sigmas and prior the posterior passes 0.3 only above about 0.21 m anyway). The
+  /// correction moves a point by |eps|, so this also covers the prototype's "errors
+  /// under 0.01 m are skipped" and "corrections under 0.03 m are dropped".
   double min_error_m = 0.05;
-  /// A correction smaller than this is not applied (prototype: 0.03 m).
-  double min_correction_m = 0.03;
   /// Shorter paths are left as they are (prototype: 10 points).
   std::size_t min_path_points = 10;
 };

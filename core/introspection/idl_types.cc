@@ -1,5 +1,6 @@
 #include "core/introspection/idl_types.h"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -91,6 +92,46 @@ std::uint64_t min_wire_size(const TypeSpec& type) {
     case TypeSpec::Kind::kStruct: return type.struct_def->min_wire_size;
   }
   return 1;
+}
+
+namespace {
+bool is_bounded(const TypeSpec& type, std::vector<const StructDef*>& open_structs);
+
+bool is_bounded(const StructDef& type, std::vector<const StructDef*>& open_structs) {
+  if (std::find(open_structs.begin(), open_structs.end(), &type) != open_structs.end()) {
+    return false;  // recursive: no bound on the depth
+  }
+  open_structs.push_back(&type);
+  bool bounded = type.base == nullptr || is_bounded(*type.base, open_structs);
+  for (const Member& member : type.members) {
+    bounded = bounded && is_bounded(*member.type, open_structs);
+  }
+  open_structs.pop_back();
+  return bounded;
+}
+
+bool is_bounded(const TypeSpec& type, std::vector<const StructDef*>& open_structs) {
+  switch (type.kind) {
+    case TypeSpec::Kind::kPrimitive:
+    case TypeSpec::Kind::kEnum: return true;
+    case TypeSpec::Kind::kString:
+    case TypeSpec::Kind::kWstring: return type.bound > 0;
+    case TypeSpec::Kind::kSequence: return type.bound > 0 && is_bounded(*type.element, open_structs);
+    case TypeSpec::Kind::kArray: return is_bounded(*type.element, open_structs);
+    case TypeSpec::Kind::kStruct: return is_bounded(*type.struct_def, open_structs);
+  }
+  return false;
+}
+}  // namespace
+
+bool is_bounded(const TypeSpec& type) {
+  std::vector<const StructDef*> open_structs;
+  return is_bounded(type, open_structs);
+}
+
+bool is_bounded(const StructDef& type) {
+  std::vector<const StructDef*> open_structs;
+  return is_bounded(type, open_structs);
 }
 
 const Enumerator* EnumDef::find(std::uint32_t value) const {

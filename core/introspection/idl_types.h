@@ -62,9 +62,14 @@ struct TypeSpec {
 std::string describe(const TypeSpec& type);
 
 /// Fewest bytes one value of `type` takes in classic CDR, not counting alignment
-/// padding; at least 1. Saturates at UINT64_MAX for absurd fixed arrays. The
+/// padding; at least 1 for types from parse_idl. Saturates at UINT64_MAX for absurd fixed arrays. The
 /// decoder uses it to reject sequence counts the remaining bytes cannot hold.
 std::uint64_t min_wire_size(const TypeSpec& type);
+
+/// True when every value of `type` has a bounded size: no unbounded string,
+/// wstring or sequence anywhere inside, and no recursion (Fast DDS data sharing
+/// needs bounded types).
+bool is_bounded(const TypeSpec& type);
 
 /// XCDR extensibility kind from @final, @appendable, @mutable or @extensibility(...).
 enum class Extensibility { kFinal, kAppendable, kMutable };
@@ -84,6 +89,9 @@ struct StructDef {
   /// by hand must set it too (the decoder treats 0 as 1).
   std::uint64_t min_wire_size = 0;
 };
+
+/// As is_bounded(TypeSpec) for a struct, its base included.
+bool is_bounded(const StructDef& type);
 
 struct Enumerator {
   std::string name;     ///< unscoped, e.g. "PATH_VALID"

@@ -173,7 +173,7 @@ dds::DomainParticipantQos participant_qos(const TransportSpec& transport,
   check(transport);
   dds::DomainParticipantQos qos;
   qos.name(participant_name);
-  qos.user_data().data_vec(octets(std::vector<uint8_t>(user_data.begin(), user_data.end())));
+  qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
 
   qos.transport().use_builtin_transports = false;
   if (transport.shared_memory) {

@@ -474,6 +474,66 @@ class LocalSink : public Sink {
   std::vector<Record> take() override { return SideChannel::get().take(); }
 };
 
+/// The floor of any delivery to another thread, without the framework: a
+/// stamp queued under a mutex and a condition_variable notify to a thread
+/// that sleeps between messages, as Executor::post_message does.
+class BareHandoff : public Sender, public Sink {
+ public:
+  BareHandoff() : consumer_([this] { consume(); }) {}
+  ~BareHandoff() override {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    consumer_.join();
+  }
+  BareHandoff(const BareHandoff&) = delete;
+  BareHandoff& operator=(const BareHandoff&) = delete;
+
+  void prepare(const msg::PointCloud&) override {}
+  TimeNs send() override {
+    const TimeNs start = steady_ns();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.push_back({next_seq_++, start, false});
+    }
+    wake_.notify_one();
+    return steady_ns() - start;
+  }
+  uint32_t next_seq() const override { return next_seq_; }
+  uint64_t count() override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return records_.size();
+  }
+  std::vector<Record> take() override {
+    std::vector<Record> taken;
+    std::lock_guard<std::mutex> lock(mutex_);
+    taken.swap(records_);
+    return taken;
+  }
+
+ private:
+  void consume() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [this] { return done_ || !queue_.empty(); });
+      if (done_) return;
+      const TimeNs now = steady_ns();
+      for (const Record& sent : queue_) records_.push_back({sent.seq, now - sent.latency_ns, false});
+      queue_.clear();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<Record> queue_;  // latency_ns holds the send time until consumed
+  std::vector<Record> records_;
+  bool done_ = false;
+  uint32_t next_seq_ = 0;
+  std::thread consumer_;  // last: starts once the members above exist
+};
+
 bool write_all(int fd, const std::string& text) {
   std::size_t done = 0;
   while (done < text.size()) {
@@ -779,6 +839,7 @@ TransportStep run_step(const std::string& case_id, Sender& sender, Sink& sink,
 
 std::string case_title(const std::string& case_id) {
   if (case_id == "in_process") return "in-process, component → component";
+  if (case_id == "bare_handoff") return "bare thread hand-off, no framework";
   if (case_id == "framework") return "2 processes, framework";
   return "2 processes, raw Fast DDS";
 }
@@ -814,46 +875,91 @@ void warm_up(Sender& sender, Sink& sink, const msg::PointCloud& cloud, const Pla
   sink.take();
 }
 
-// Runs one case for every size: 10 Hz, 20 Hz, then the ladder.
-void run_case(const std::string& case_id, Sender& sender, Sink& sink, const Plan& plan,
-              TransportBenchReport& report, std::ostream& out) {
-  out << "\n" << case_title(case_id) << "\n";
+// One case of an interleaved group: its sender, its sink and how far it got.
+struct CaseRun {
+  std::string case_id;
+  Sender* sender = nullptr;
+  Sink* sink = nullptr;
+  bool in_table = true;     // rows in the Markdown table (else sweep/JSON only)
+  bool ladder = true;       // climbs the rate ladder after 20 Hz
+  // Per size, reset for each:
+  bool climbing = false;
+  bool all_passed = false;
+  TransportStep best;
+  std::vector<TransportStep> rows;
+};
+
+// Runs a group of cases for every size: 10 Hz, 20 Hz, then the ladder, one
+// step of each case after the other (alternating which goes first), so that
+// the cases compared see the same machine load.
+void run_group(std::vector<CaseRun>& cases, const Plan& plan, TransportBenchReport& report,
+               std::ostream& out) {
+  std::size_t turn = 0;
+  // Runs `step_of` for each selected case in alternating order.
+  auto each_case = [&](const std::function<bool(const CaseRun&)>& selected,
+                       const std::function<void(CaseRun&)>& step_of) {
+    std::vector<CaseRun*> order;
+    for (CaseRun& c : cases) {
+      if (selected(c)) order.push_back(&c);
+    }
+    if (turn++ % 2 == 1) std::reverse(order.begin(), order.end());
+    for (CaseRun* c : order) step_of(*c);
+  };
+  const auto all = [](const CaseRun&) { return true; };
+
   for (const uint32_t bytes : kSizes) {
     const msg::PointCloud cloud = make_cloud(bytes);
-    warm_up(sender, sink, cloud, plan);
-    const TransportStep at10 = run_step(case_id, sender, sink, cloud, "10 Hz", 10.0, plan.messages, plan);
-    print_step(out, at10);
-    const TransportStep at20 = run_step(case_id, sender, sink, cloud, "20 Hz", 20.0, plan.messages, plan);
-    print_step(out, at20);
-    report.sweep.push_back(at10);
-    report.sweep.push_back(at20);
-    report.table.push_back(at10);
-    report.table.push_back(at20);
-
-    TransportStep best = at20.sustainable ? at20 : at10;
-    bool all_passed = at20.sustainable;
-    if (at20.sustainable) {
-      for (const double rate : plan.ladder_hz) {
-        const auto count = std::max<uint64_t>(plan.ladder_min_messages,
-                                              static_cast<uint64_t>(rate * plan.ladder_step_s));
-        TransportStep step = run_step(case_id, sender, sink, cloud, rate_text(rate), rate, count, plan);
+    for (CaseRun& c : cases) warm_up(*c.sender, *c.sink, cloud, plan);
+    for (const double rate : {10.0, 20.0}) {
+      each_case(all, [&](CaseRun& c) {
+        const TransportStep step = run_step(c.case_id, *c.sender, *c.sink, cloud,
+                                            rate == 10.0 ? "10 Hz" : "20 Hz", rate, plan.messages,
+                                            plan);
+        print_step(out, step);
+        report.sweep.push_back(step);
+        c.rows.push_back(step);
+        if (rate == 10.0) {
+          c.best = step;
+          c.all_passed = false;
+        } else {
+          if (step.sustainable || !c.best.sustainable) c.best = step;
+          c.climbing = c.ladder && step.sustainable;
+          c.all_passed = step.sustainable;
+        }
+      });
+    }
+    for (const double rate : plan.ladder_hz) {
+      const auto count = std::max<uint64_t>(plan.ladder_min_messages,
+                                            static_cast<uint64_t>(rate * plan.ladder_step_s));
+      each_case([](const CaseRun& c) { return c.climbing; }, [&](CaseRun& c) {
+        TransportStep step = run_step(c.case_id, *c.sender, *c.sink, cloud, rate_text(rate), rate,
+                                      count, plan);
         report.sweep.push_back(step);
         if (!step.sustainable && plan.retry_failed_step) {
           print_step(out, step, " (retrying once)");
-          step = run_step(case_id, sender, sink, cloud, rate_text(rate), rate, count, plan);
+          step = run_step(c.case_id, *c.sender, *c.sink, cloud, rate_text(rate), rate, count, plan);
           report.sweep.push_back(step);
         }
         print_step(out, step);
-        if (!step.sustainable) {
-          all_passed = false;
-          break;
+        if (step.sustainable) {
+          c.best = step;
+        } else {
+          c.climbing = false;
+          c.all_passed = false;
         }
-        best = step;
-      }
+      });
     }
-    best.label = "max";
-    best.ladder_cap = all_passed;
-    report.table.push_back(best);
+    for (CaseRun& c : cases) {
+      if (!c.ladder) continue;
+      TransportStep max_row = c.best;
+      max_row.label = "max";
+      max_row.ladder_cap = c.all_passed;
+      c.rows.push_back(max_row);
+    }
+  }
+  for (CaseRun& c : cases) {
+    if (!c.in_table) continue;
+    report.table.insert(report.table.end(), c.rows.begin(), c.rows.end());
   }
 }
 
@@ -933,57 +1039,6 @@ std::string matched_readers_finding(uint32_t domain_id, const core::TransportSpe
          " µs with 1 matched reader: a vector of RemoteEndpoint with ostringstream-printed GUIDs) "
          "on every sample sent to another process, under the channel's dds_mutex (" +
          std::to_string(matched / (2 * kCalls)) + " matched reader)";
-}
-
-// The floor of any delivery to another thread, without the framework: a
-// stamp pushed under a mutex and a condition_variable notify, as
-// Executor::post_message does, to a thread that sleeps between messages.
-std::string handoff_finding(double rate_hz, uint64_t count) {
-  std::mutex mutex;
-  std::condition_variable wake;
-  std::deque<TimeNs> queue;
-  bool done = false;
-  std::vector<TimeNs> latencies;
-  latencies.reserve(count);
-  std::thread consumer([&] {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (true) {
-      wake.wait(lock, [&] { return done || !queue.empty(); });
-      const TimeNs now = steady_ns();
-      while (!queue.empty()) {
-        latencies.push_back(now - queue.front());
-        queue.pop_front();
-      }
-      if (done) return;
-    }
-  });
-  std::vector<TimeNs> notify_ns;
-  const auto period_ns = static_cast<TimeNs>(1e9 / rate_hz);
-  const TimeNs start = steady_ns() + 1'000'000;
-  for (uint64_t i = 0; i < count; ++i) {
-    wait_until_ns(start + static_cast<TimeNs>(i) * period_ns);
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      queue.push_back(steady_ns());
-    }
-    const TimeNs before = steady_ns();
-    wake.notify_one();
-    notify_ns.push_back(steady_ns() - before);
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    done = true;
-  }
-  wake.notify_one();
-  consumer.join();
-  std::sort(latencies.begin(), latencies.end());
-  std::sort(notify_ns.begin(), notify_ns.end());
-  return "bare thread hand-off, no framework (mutex + condition_variable to a sleeping thread, as "
-         "Executor::post_message), " + rate_text(rate_hz) + " x " + std::to_string(count) +
-         ": p50 " + latency_text(percentile(latencies, 0.5) / 1e3) + ", p99 " +
-         latency_text(percentile(latencies, 0.99) / 1e3) + "; notify_one() itself p50 " +
-         latency_text(percentile(notify_ns, 0.5) / 1e3) +
-         ": the floor of the in-process case on this machine";
 }
 
 // ---------------------------------------------------------------------------
@@ -1250,40 +1305,57 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     return argv;
   };
 
-  // 1. In one process.
+  // 1. In one process, interleaved with the bare thread hand-off (its floor).
   {
     core::runtime::Process process(deployment, "inproc");
     process.start();
     FrameworkSender sender;
     LocalSink sink;
-    run_case("in_process", sender, sink, plan, report, out);
+    BareHandoff handoff;
+    std::vector<CaseRun> cases(2);
+    cases[0].case_id = "in_process";
+    cases[0].sender = &sender;
+    cases[0].sink = &sink;
+    cases[1].case_id = "bare_handoff";
+    cases[1].sender = &handoff;
+    cases[1].sink = &handoff;
+    cases[1].in_table = false;
+    cases[1].ladder = false;
+    out << "\nin one process (with a bare thread hand-off as reference)\n";
+    run_group(cases, plan, report, out);
     process.stop();
   }
   SideChannel::get().take();
 
-  // 2. Two processes through the framework.
+  // 2 and 3. Two processes: the framework and raw Fast DDS with the
+  // framework's settings, both children running, steps interleaved.
   std::string matched_readers_line;
   {
-    ChildSink child(child_argv("sink"), "framework sink child");
-    child.wait_ready();
+    ChildSink framework_child(child_argv("sink"), "framework sink child");
+    ChildSink raw_child(child_argv("raw-sink"), "raw DDS sink child");
+    framework_child.wait_ready();
+    raw_child.wait_ready();
     core::runtime::Process process(deployment, "source");
     process.start();
-    FrameworkSender sender;
-    run_case("framework", sender, child, plan, report, out);
-    matched_readers_line = matched_readers_finding(options.domain_id, deployment.transport, qos);
-    process.stop();
-    if (child.quit() != 0) throw std::runtime_error("bench: the framework sink child failed");
-  }
-
-  // 3. Two processes, raw Fast DDS with the framework's settings.
-  {
-    ChildSink child(child_argv("raw-sink"), "raw DDS sink child");
-    child.wait_ready();
+    FrameworkSender framework_sender;
     RawWriter writer(options.domain_id, deployment.transport, qos);
     writer.wait_matched(plan.cancelled);
-    RawSender sender(writer);
-    run_case("raw_dds", sender, child, plan, report, out);
-    if (child.quit() != 0) throw std::runtime_error("bench: the raw DDS sink child failed");
+    RawSender raw_sender(writer);
+    std::vector<CaseRun> cases(2);
+    cases[0].case_id = "framework";
+    cases[0].sender = &framework_sender;
+    cases[0].sink = &framework_child;
+    cases[1].case_id = "raw_dds";
+    cases[1].sender = &raw_sender;
+    cases[1].sink = &raw_child;
+    out << "\nbetween two processes (framework and raw Fast DDS, steps interleaved)\n";
+    run_group(cases, plan, report, out);
+    matched_readers_line = matched_readers_finding(options.domain_id, deployment.transport, qos);
+    process.stop();
+    if (framework_child.quit() != 0) {
+      throw std::runtime_error("bench: the framework sink child failed");
+    }
+    if (raw_child.quit() != 0) throw std::runtime_error("bench: the raw DDS sink child failed");
   }
 
   // Overhead analysis.
@@ -1316,7 +1388,20 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
                               ", publish call p50 " + latency_text(inproc->send_call_p50_us) +
                               ": no serialisation or copy on this path (size-independent)");
   }
-  report.findings.push_back(options.quick ? handoff_finding(20.0, 10) : handoff_finding(10.0, 50));
+  for (const TransportStep& bare : report.sweep) {
+    if (bare.case_id != "bare_handoff" || bare.label != "10 Hz") continue;
+    const TransportStep* inproc = find_row(report, "in_process", bare.bytes, "10 Hz");
+    if (inproc == nullptr) continue;
+    report.findings.push_back(
+        "bare thread hand-off, no framework (mutex + condition_variable to a sleeping thread, as "
+        "Executor::post_message), interleaved with the in-process " + size_label(bare.bytes) +
+        " 10 Hz step: p50 " + latency_text(bare.p50_us) + ", p99 " + latency_text(bare.p99_us) +
+        "; send (push + notify_one) p50 " + latency_text(bare.send_call_p50_us) +
+        " vs in-process p50 " + latency_text(inproc->p50_us) + ", p99 " +
+        latency_text(inproc->p99_us) + ", publish call p50 " +
+        latency_text(inproc->send_call_p50_us) + ": the operating system's wake-up, not the "
+        "framework, sets the in-process latency at this rate");
+  }
   for (const uint32_t bytes : kSizes) {
     const TransportStep* fw = find_row(report, "framework", bytes, "max");
     const TransportStep* raw = find_row(report, "raw_dds", bytes, "max");
@@ -1324,12 +1409,12 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     report.findings.push_back(
         "highest sustained rate, " + size_label(bytes) + ": framework " +
         rate_text(fw->sustainable ? fw->target_hz : 0.0) + " vs raw " +
-        rate_text(raw->sustainable ? raw->target_hz : 0.0) + " (ladder step). Between processes "
-        "the framework's listener moves each sample at once from the DDS history (depth " +
-        std::to_string(qos.depth) + " + " +
-        std::to_string(core::runtime::kReaderExtraSamples) + " slots) into the executor queue (" +
-        std::to_string(qos.depth) + " slots, oldest dropped), and a second thread must be "
-        "scheduled per sample; raw code takes from the history on the listener thread");
+        rate_text(raw->sustainable ? raw->target_hz : 0.0) +
+        " (ladder step). The framework's DDS listener hands each sample at once to the sink's "
+        "executor queue (" + std::to_string(qos.depth) + " slots, oldest dropped), so a stall of "
+        "the executor thread longer than " + std::to_string(qos.depth) + " periods loses samples; "
+        "raw code takes on the listener thread, and while it is busy samples wait in Fast DDS' "
+        "shared-memory port queue (512 by default). Rerun with --depth 64 to see the queue's share");
   }
   for (const std::string& line : deserialisation_findings(options.quick ? 30 : 300)) {
     report.findings.push_back(line);

@@ -175,7 +175,7 @@ TEST_CASE("PointCloud decodes field by field", "[introspection][cdr]") {
   REQUIRE(at(value, "fields").elements().size() == 3);
   for (std::size_t i = 0; i < 3; ++i) {
     const fi::Value& field = at(value, "fields[" + std::to_string(i) + "]");
-    CHECK(at(field, "name").as_string() == cloud.fields()[i].name());
+    CHECK(at(field, "name").as_string() == cloud.fields()[i].name().to_string());
     CHECK(at(field, "offset").as_uint() == 4 * i);
     CHECK(at(field, "datatype").enum_name() == (i == 2 ? "POINT_FIELD_UINT16" : "POINT_FIELD_FLOAT32"));
     CHECK(at(field, "datatype").enum_number() == (i == 2 ? 3u : 6u));

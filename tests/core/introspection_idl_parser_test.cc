@@ -51,15 +51,15 @@ TEST_CASE("our PointCloud IDL gives the expected members", "[introspection][idl]
   std::vector<std::string> names;
   for (const fi::Member& m : cloud.members) names.push_back(m.name + ": " + fi::describe(*m.type));
   CHECK(names == std::vector<std::string>{"header: flisp::msg::Header", "height: uint32", "width: uint32",
-                                          "fields: sequence<flisp::msg::PointField>", "is_bigendian: boolean",
-                                          "point_step: uint32", "row_step: uint32", "data: sequence<octet>",
+                                          "fields: sequence<flisp::msg::PointField, 32>", "is_bigendian: boolean",
+                                          "point_step: uint32", "row_step: uint32", "data: sequence<octet, 16777216>",
                                           "is_dense: boolean"});
   const fi::EnumDef* datatype = types.find_enum("flisp::msg::PointFieldType");
   REQUIRE(datatype != nullptr);
   REQUIRE(datatype->enumerators.size() == 8);
   CHECK(datatype->enumerators[6].name == "POINT_FIELD_FLOAT32");
   CHECK(datatype->enumerators[6].value == 6);
-  CHECK(member_type(types, "flisp::msg::Header", "frame_id") == "string");
+  CHECK(member_type(types, "flisp::msg::Header", "frame_id") == "string<255>");
   // Header: Time (4 + 4) + string (4) + uint32 (4).
   CHECK(types.get_struct("flisp::msg::Header").min_wire_size == 16);
 }

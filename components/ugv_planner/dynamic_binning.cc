@@ -1,0 +1,116 @@
+#include "components/ugv_planner/dynamic_binning.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace flisp::ugv {
+
+double dynamic_step_m(double yaw_rad, const BinningParams& p) {
+  const double yaw = std::abs(yaw_rad);
+  double step;
+  if (yaw <= p.step_c2_rad) {
+    step = p.step_c1_m * std::pow(1.0 - yaw / p.step_c2_rad, p.step_kappa) +
+           p.step_lambda_m_per_rad3 * yaw * yaw * yaw;  // Eq. (3), first case
+  } else {
+    step = p.step_c3_m + p.step_mu_m_per_rad * (yaw - p.step_c2_rad);  // Eq. (3), second case
+  }
+  return std::max(step, p.step_min_m);
+}
+
+BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& aligned_from_lidar,
+                            double step_m, double band_min_z_m, double band_max_z_m,
+                            const BinningParams& params, const InputCheckParams& limits) {
+  BoundaryBins bins;
+  bins.step_m = step_m;
+  bins.band_min_z_m = band_min_z_m;
+  bins.band_max_z_m = band_max_z_m;
+  const std::size_t count =
+      step_m > 0.0 ? static_cast<std::size_t>(std::ceil(params.horizon_m / step_m)) : 0;
+  bins.left.resize(count);
+  bins.right.resize(count);
+  bins.band_points.assign(count, 0);
+  bins.left_stop_bin = bins.right_stop_bin = count;
+  if (count == 0 || cloud.empty() || !cloud.check().empty()) return bins;
+
+  const Eigen::Matrix3f rotation = aligned_from_lidar.toRotationMatrix().cast<float>();
+  const float min_sq = static_cast<float>(limits.min_point_range_m * limits.min_point_range_m);
+  const float max_sq = static_cast<float>(limits.max_point_range_m * limits.max_point_range_m);
+  const float horizon = static_cast<float>(params.horizon_m);
+  const float inverse_step = static_cast<float>(1.0 / step_m);
+  const float z_lo = static_cast<float>(band_min_z_m);
+  const float z_hi = static_cast<float>(band_max_z_m);
+  for (std::size_t r = 0; r < cloud.rows; ++r) {
+    for (std::size_t c = 0; c < cloud.cols; ++c) {
+      const Eigen::Vector3f p = cloud.at(r, c);
+      if (!p.allFinite()) continue;
+      const float range_sq = p.squaredNorm();
+      if (range_sq < min_sq || range_sq > max_sq) continue;
+      const Eigen::Vector3f a = rotation * p;
+      if (a.x() < 0.0f || a.x() >= horizon || a.z() < z_lo || a.z() > z_hi) continue;
+      const std::size_t j = std::min(count - 1, static_cast<std::size_t>(a.x() * inverse_step));  // Eq. (4)
+      ++bins.band_points[j];
+      EdgePoint& left = bins.left[j];    // Eq. (5): largest y
+      EdgePoint& right = bins.right[j];  // Eq. (5): smallest y
+      if (!left.valid || a.y() > left.y_m) left = {true, a.x(), a.y(), a.z()};
+      if (!right.valid || a.y() < right.y_m) right = {true, a.x(), a.y(), a.z()};
+    }
+  }
+  return bins;
+}
+
+void assign_walls(BoundaryBins& bins, double axis_y_m, double radius_m) {
+  if (bins.size() == 0) return;
+  if (!bins.left[0].valid && !bins.right[0].valid) {
+    bins.left[0] = {true, 0.0, axis_y_m + radius_m, 0.0};
+    bins.right[0] = {true, 0.0, axis_y_m - radius_m, 0.0};
+  }
+  // Where each wall is expected next: its last point, or, while only the other wall
+  // is in view, that wall's last point shifted by the last separation seen.
+  double expected_left = axis_y_m + radius_m;
+  double expected_right = axis_y_m - radius_m;
+  double separation = 2.0 * radius_m;
+  for (std::size_t j = 0; j < bins.size(); ++j) {
+    EdgePoint& left = bins.left[j];
+    EdgePoint& right = bins.right[j];
+    if (!left.valid || !right.valid) continue;
+    if (left.y_m - right.y_m >= radius_m) {  // both walls in view
+      expected_left = left.y_m;
+      expected_right = right.y_m;
+      separation = left.y_m - right.y_m;
+      continue;
+    }
+    const double middle = 0.5 * (left.y_m + right.y_m);  // one wall in view: which?
+    if (std::abs(middle - expected_left) < std::abs(middle - expected_right)) {
+      right.valid = false;
+      expected_left = left.y_m;
+      expected_right = left.y_m - separation;
+    } else {
+      left.valid = false;
+      expected_right = right.y_m;
+      expected_left = right.y_m + separation;
+    }
+  }
+}
+
+std::size_t stop_at_edge_jump(std::vector<EdgePoint>& edge, double max_jump_m) {
+  std::size_t previous = edge.size();
+  for (std::size_t j = 0; j < edge.size(); ++j) {
+    if (!edge[j].valid) continue;
+    if (previous != edge.size()) {
+      const double allowed = max_jump_m * static_cast<double>(j - previous);
+      if (std::abs(edge[j].y_m - edge[previous].y_m) > allowed) {
+        for (std::size_t k = j; k < edge.size(); ++k) edge[k].valid = false;
+        return j;
+      }
+    }
+    previous = j;
+  }
+  return edge.size();
+}
+
+void apply_edge_continuity(BoundaryBins& bins, double max_jump_m) {
+  bins.left_stop_bin = stop_at_edge_jump(bins.left, max_jump_m);
+  bins.right_stop_bin = stop_at_edge_jump(bins.right, max_jump_m);
+}
+
+}  // namespace flisp::ugv

@@ -1,0 +1,166 @@
+#include "components/ugv_planner/ugv_planner.h"
+
+#include <sstream>
+
+#include "components/ugv_planner/attitude_estimation.h"
+#include "components/ugv_planner/bayesian_outliers.h"
+#include "components/ugv_planner/centreline.h"
+#include "components/ugv_planner/dynamic_binning.h"
+#include "components/ugv_planner/floor_height.h"
+#include "components/ugv_planner/input_checks.h"
+
+namespace flisp::ugv {
+
+namespace {
+
+// The stages in order, filling `plan`; returns early with status and reason set.
+void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
+                const UgvPlannerParams& params, UgvPlan& plan) {
+  std::vector<std::string> warnings;
+  auto finish = [&plan](PlanStatus status, const std::string& reason) {
+    plan.status = status;
+    plan.reason = reason;
+  };
+
+  {
+    ScopedStageTimer timer(plan.timings, "input");
+    const std::string bad_params = params.validate();
+    if (!bad_params.empty()) return finish(PlanStatus::invalid_input, "parameters: " + bad_params);
+    const CloudSummary summary = summarize_cloud(cloud, params.input);
+    const std::string bad_cloud = check_cloud(cloud, summary, params.input);
+    if (!bad_cloud.empty()) return finish(PlanStatus::invalid_input, "cloud: " + bad_cloud);
+    const std::string bad_imu = check_specific_force(specific_force, params.input);
+    if (!bad_imu.empty()) return finish(PlanStatus::invalid_input, "imu: " + bad_imu);
+    if (summary.inf_points > 0) {
+      warnings.push_back(std::to_string(summary.inf_points) +
+                         " points with infinite coordinates were ignored");
+    }
+  }
+
+  AttitudeEstimate attitude;
+  {
+    ScopedStageTimer timer(plan.timings, "attitude");
+    attitude = estimate_attitude(cloud, specific_force, params.attitude);
+  }
+  plan.roll_rad = attitude.roll_pitch.roll_rad;
+  plan.pitch_rad = attitude.roll_pitch.pitch_rad;
+  plan.yaw_rad = attitude.yaw.yaw_rad;
+  plan.aligned_from_lidar = attitude.aligned_from_lidar;
+  plan.tunnel_diameter_m = attitude.tunnel_diameter_m;
+  plan.tunnel_diameter_estimated = attitude.diameter_estimated;
+  const TunnelCrossSection& section = attitude.cross_section;
+  if (!section.valid) {
+    return finish(PlanStatus::stopped, "no tunnel walls in view: " + section.reason);
+  }
+  if (!attitude.yaw.valid) warnings.push_back(attitude.yaw.reason);
+  if (!attitude.diameter_estimated) {
+    const double estimated = 2.0 * section.radius_m;
+    if (std::abs(estimated - attitude.tunnel_diameter_m) >
+        params.attitude.diameter_mismatch_fraction * attitude.tunnel_diameter_m) {
+      std::ostringstream out;
+      out << "the walls fit a diameter of " << estimated << " m, the configured tunnel_diameter_m is "
+          << attitude.tunnel_diameter_m << " m";
+      warnings.push_back(out.str());
+    }
+  }
+
+  BoundaryBins bins;
+  {
+    ScopedStageTimer timer(plan.timings, "binning");
+    plan.step_m = dynamic_step_m(attitude.yaw.yaw_rad, params.binning);
+    const double half = params.binning.edge_band_half_height_m;
+    bins = bin_boundaries(cloud, attitude.aligned_from_lidar, plan.step_m, section.centre_z_m - half,
+                          section.centre_z_m + half, params.binning, params.input);
+    assign_walls(bins, section.centre_y_m, 0.5 * attitude.tunnel_diameter_m);
+    apply_edge_continuity(bins, params.binning.edge_max_jump_m);
+  }
+
+  FittedBoundaries boundaries;
+  {
+    ScopedStageTimer timer(plan.timings, "curvature_fit");
+    boundaries = fit_boundaries(bins, attitude.tunnel_diameter_m, params.fit);
+  }
+  plan.shape = boundaries.shape;
+  if (!boundaries.valid) return finish(PlanStatus::stopped, boundaries.reason);
+  if (!boundaries.warning.empty()) warnings.push_back(boundaries.warning);
+
+  std::vector<Eigen::Vector2d> initial;
+  {
+    ScopedStageTimer timer(plan.timings, "centreline");
+    initial = centreline(boundaries.left, boundaries.right);
+  }
+
+  OutlierCorrection corrected;
+  {
+    ScopedStageTimer timer(plan.timings, "outliers");
+    corrected = correct_outliers(initial, params.outliers);
+  }
+  plan.outliers_corrected = corrected.corrected.size();
+
+  {
+    ScopedStageTimer timer(plan.timings, "floor");
+    const FloorLine floor = estimate_floor_line(cloud, attitude.aligned_from_lidar, plan.step_m,
+                                                corrected.path, params.floor, params.input);
+    FloorLine used = floor;
+    if (!floor.valid) {
+      // The invert of the fitted cross-section, directly under the axis.
+      used.height_at_origin_m = section.centre_z_m - section.radius_m;
+      used.slope = 0.0;
+      warnings.push_back(floor.reason + "; path height from the tunnel cross-section's invert");
+    }
+    const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
+    plan.path_m.reserve(corrected.path.size());
+    for (const Eigen::Vector2d& p : corrected.path) {
+      plan.path_m.push_back(lidar_from_aligned * Eigen::Vector3d(p.x(), p.y(), used.height_m(p.x())));
+    }
+  }
+  for (const Eigen::Vector3d& p : plan.path_m) {
+    if (!p.allFinite()) {
+      plan.path_m.clear();
+      return finish(PlanStatus::stopped, "the path has non-finite points (a planner bug)");
+    }
+  }
+
+  if (!warnings.empty()) {
+    std::string reason;
+    for (const auto& w : warnings) reason += (reason.empty() ? "" : "; ") + w;
+    return finish(PlanStatus::degraded, reason);
+  }
+  std::ostringstream summary;
+  summary << to_string(plan.shape) << " tunnel of diameter " << plan.tunnel_diameter_m << " m"
+          << (plan.tunnel_diameter_estimated ? " (estimated)" : "") << ", yaw " << plan.yaw_rad
+          << " rad, " << plan.path_m.size() << " points every " << plan.step_m << " m, "
+          << plan.outliers_corrected << " outliers corrected";
+  finish(PlanStatus::ok, summary.str());
+}
+
+}  // namespace
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::ok:
+      return "ok";
+    case PlanStatus::degraded:
+      return "degraded";
+    case PlanStatus::stopped:
+      return "stopped";
+    case PlanStatus::invalid_input:
+      return "invalid_input";
+  }
+  return "unknown";
+}
+
+UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+             const UgvPlannerParams& params) {
+  UgvPlan result;
+  {
+    ScopedStageTimer timer(result.timings, "total");
+    run_stages(cloud, specific_force_mps2, params, result);
+    if (result.status != PlanStatus::ok && result.status != PlanStatus::degraded) {
+      result.path_m.clear();
+    }
+  }
+  return result;
+}
+
+}  // namespace flisp::ugv

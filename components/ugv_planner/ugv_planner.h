@@ -1,0 +1,66 @@
+// The FLISP UGV planner (paper section IV-A) as one call: a LiDAR scan and the
+// accelerometer's specific force in, a path along the tunnel out.
+//
+// Built so far: stages 1-5 of docs/ugv_planner.md (attitude, dynamic binning,
+// curvature classification and fit, centreline, Bayesian outlier correction),
+// with the path's height from a simple floor line. Floor projection, obstacle
+// detection, firefly avoidance, pose correction, pruning and the step-loss stop
+// (stages 6-10) are not built yet.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "components/ugv_planner/cloud_view.h"
+#include "components/ugv_planner/curvature_fitting.h"
+#include "components/ugv_planner/stage_timer.h"
+#include "components/ugv_planner/ugv_planner_params.h"
+
+namespace flisp::ugv {
+
+enum class PlanStatus {
+  ok,            ///< a path from every stage as designed
+  degraded,      ///< a path, but some stage fell back (the reason says which and why)
+  stopped,       ///< no path: the input is sound but shows no tunnel to plan in
+  invalid_input  ///< no path: the cloud, the specific force or the parameters are unusable
+};
+const char* to_string(PlanStatus status);
+
+/// The result of one planning cycle.
+struct UgvPlan {
+  PlanStatus status = PlanStatus::invalid_input;
+  /// Human-readable: for ok a one-line summary; otherwise what went wrong, with values.
+  std::string reason;
+  /// Path points in the LiDAR frame (x forward, y left, z up), metres, on the floor,
+  /// ordered away from the vehicle, one per bin out to path_horizon_m. Empty unless
+  /// status is ok or degraded.
+  std::vector<Eigen::Vector3d> path_m;
+
+  // What the stages found (zero/identity where a stage did not run).
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;  ///< eq. (1): the LiDAR's heading relative to the tunnel, + left
+  /// q_d of eq. (2): LiDAR to tunnel-aligned coordinates (x along the tunnel, z up).
+  Eigen::Quaterniond aligned_from_lidar = Eigen::Quaterniond::Identity();
+  double tunnel_diameter_m = 0.0;
+  bool tunnel_diameter_estimated = false;
+  double step_m = 0.0;  ///< eq. (3)
+  SegmentShape shape = SegmentShape::straight;
+  std::size_t outliers_corrected = 0;
+  /// Per stage ("input", "attitude", "binning", "curvature_fit", "centreline",
+  /// "outliers", "floor") and "total", in milliseconds.
+  StageTimings timings;
+};
+
+/// Plans on one scan. `cloud`: LiDAR frame, metres, organized or not (see
+/// CloudView). `specific_force_mps2`: the accelerometer's reading in the LiDAR frame,
+/// m/s^2 (about +9.81 on z when level). Never throws on bad data or parameters: they
+/// give status invalid_input or stopped with the reason.
+UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+             const UgvPlannerParams& params);
+
+}  // namespace flisp::ugv
