@@ -168,7 +168,7 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
   const float half_length = static_cast<float>(params.wall_crop_half_length_m);
   const float tan_min_elevation = static_cast<float>(std::tan(params.wall_crop_min_elevation_rad));
   auto consider = [&](const Eigen::Vector3f& p, std::size_t index) {
-    if (!finite(p)) return;
+    if (!std::isfinite(p.squaredNorm())) return;
     const Eigen::Vector3f level = rotation * p;
     if (std::abs(level.x()) > half_length) return;
     const float horizontal = std::hypot(level.x(), level.y());
@@ -184,7 +184,7 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
       }
     }
   } else {
-    for (std::size_t i = 0; i < cloud.size(); ++i) consider(cloud.at(i), i);
+    cloud.for_each(consider);
   }
   return crop;
 }

@@ -56,13 +56,16 @@ OutlierCorrection correct_outliers(const std::vector<Eigen::Vector2d>& input,
   for (std::size_t i = first; i <= last; ++i) {
     result.first_posterior[i] = outlier_posterior(path[i].y() - predict_from_neighbours(path, i), params);
   }
-  // Each round corrects one point; a point may need a second correction once a
-  // neighbouring spike is gone, hence 2 n rounds at most.
-  for (std::size_t round = 0; round < 2 * n; ++round) {
+  // Each round corrects one point, each point at most once (as in Algorithm 1's
+  // single visit), and only if the correction lowers the neighbourhood's errors, so
+  // a pattern eq. (10)-(11) cannot explain is left alone rather than smeared.
+  std::vector<bool> done(n, false);
+  for (std::size_t round = 0; round < n; ++round) {
     std::size_t best = n;
-    double best_gain = -std::numeric_limits<double>::infinity();
+    double best_gain = 0.0;
     double best_prediction = 0.0;
     for (std::size_t i = first; i <= last; ++i) {
+      if (done[i]) continue;
       const double prediction = predict_from_neighbours(path, i);  // Eq. (10)-(11)
       const double error = path[i].y() - prediction;               // Eq. (12)
       if (std::abs(error) <= params.min_error_m) continue;
@@ -85,6 +88,7 @@ OutlierCorrection correct_outliers(const std::vector<Eigen::Vector2d>& input,
     }
     if (best == n) break;
     path[best].y() = best_prediction;  // Algorithm 1: p_i <- (x_i, y-hat_i)
+    done[best] = true;
     result.corrected.push_back(best);
   }
   return result;

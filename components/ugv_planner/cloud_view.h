@@ -68,6 +68,30 @@ struct CloudView {
   /// Point i in row-major order (i = row * cols + col).
   Eigen::Vector3f at(std::size_t i) const { return at(i / cols, i % cols); }
 
+  /// Calls f(point, index) for every point in row-major order, index = row * cols +
+  /// col; the fast way to stream a whole cloud. A point with a NaN or infinite
+  /// coordinate has a NaN or infinite squaredNorm(), so one range test rejects it.
+  template <class F>
+  void for_each(F&& f) const {
+    std::size_t index = 0;
+    for (std::size_t r = 0; r < rows; ++r) {
+      const std::size_t row_offset = r * row_step_bytes;
+      const std::uint8_t* px = x + row_offset;
+      const std::uint8_t* py = y + row_offset;
+      const std::uint8_t* pz = z + row_offset;
+      for (std::size_t c = 0; c < cols; ++c, ++index) {
+        float v[3];
+        std::memcpy(&v[0], px, sizeof(float));
+        std::memcpy(&v[1], py, sizeof(float));
+        std::memcpy(&v[2], pz, sizeof(float));
+        px += point_step_bytes;
+        py += point_step_bytes;
+        pz += point_step_bytes;
+        f(Eigen::Vector3f(v[0], v[1], v[2]), index);
+      }
+    }
+  }
+
  private:
   Eigen::Vector3f at_offset(std::size_t offset) const {
     float v[3];

@@ -14,7 +14,7 @@ double dynamic_step_m(double yaw_rad, const BinningParams& p) {
   } else {
     step = p.step_c3_m + p.step_mu_m_per_rad * (yaw - p.step_c2_rad);  // Eq. (3), second case
   }
-  return std::max(step, p.step_min_m);
+  return step;
 }
 
 BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& aligned_from_lidar,
@@ -39,22 +39,22 @@ BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& al
   const float inverse_step = static_cast<float>(1.0 / step_m);
   const float z_lo = static_cast<float>(band_min_z_m);
   const float z_hi = static_cast<float>(band_max_z_m);
-  for (std::size_t r = 0; r < cloud.rows; ++r) {
-    for (std::size_t c = 0; c < cloud.cols; ++c) {
-      const Eigen::Vector3f p = cloud.at(r, c);
-      if (!p.allFinite()) continue;
-      const float range_sq = p.squaredNorm();
-      if (range_sq < min_sq || range_sq > max_sq) continue;
-      const Eigen::Vector3f a = rotation * p;
-      if (a.x() < 0.0f || a.x() >= horizon || a.z() < z_lo || a.z() > z_hi) continue;
-      const std::size_t j = std::min(count - 1, static_cast<std::size_t>(a.x() * inverse_step));  // Eq. (4)
-      ++bins.band_points[j];
-      EdgePoint& left = bins.left[j];    // Eq. (5): largest y
-      EdgePoint& right = bins.right[j];  // Eq. (5): smallest y
-      if (!left.valid || a.y() > left.y_m) left = {true, a.x(), a.y(), a.z()};
-      if (!right.valid || a.y() < right.y_m) right = {true, a.x(), a.y(), a.z()};
-    }
-  }
+  cloud.for_each([&](const Eigen::Vector3f& p, std::size_t) {
+    const float range_sq = p.squaredNorm();
+    if (!(range_sq >= min_sq && range_sq <= max_sq)) return;  // also NaN and infinite points
+    // Height first: the band rejects most points before x and y are computed.
+    const float z = rotation.row(2).dot(p);
+    if (z < z_lo || z > z_hi) return;
+    const float x = rotation.row(0).dot(p);
+    if (x < 0.0f || x >= horizon) return;
+    const Eigen::Vector3f a(x, rotation.row(1).dot(p), z);
+    const std::size_t j = std::min(count - 1, static_cast<std::size_t>(a.x() * inverse_step));  // Eq. (4)
+    ++bins.band_points[j];
+    EdgePoint& left = bins.left[j];    // Eq. (5): largest y
+    EdgePoint& right = bins.right[j];  // Eq. (5): smallest y
+    if (!left.valid || a.y() > left.y_m) left = {true, a.x(), a.y(), a.z()};
+    if (!right.valid || a.y() < right.y_m) right = {true, a.x(), a.y(), a.z()};
+  });
   return bins;
 }
 

@@ -18,7 +18,8 @@ namespace flisp::ugv {
 /// Eq. (3): the bin step (m) for a yaw (rad) relative to the tunnel,
 ///   c1 (1 - |yaw|/c2)^kappa + lambda |yaw|^3   for |yaw| <= c2,
 ///   c3 + mu (|yaw| - c2)                       otherwise,
-/// clamped below at step_min_m. Finer bins when the LiDAR looks across the tunnel.
+/// Finer bins when the LiDAR looks across the tunnel. Eq. (1) gives |yaw| <= pi/2,
+/// over which UgvPlannerParams::validate() keeps the step in [step_min_m, horizon_m].
 double dynamic_step_m(double yaw_rad, const BinningParams& params);
 
 /// A boundary point of one bin (aligned frame, metres).

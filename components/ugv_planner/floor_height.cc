@@ -67,23 +67,21 @@ FloorLine estimate_floor_line(const CloudView& cloud, const Eigen::Quaterniond& 
   const float half_width = static_cast<float>(params.strip_half_width_m);
   const float first_x = path_x.front();
   const float last_x = path_x.back();
-  for (std::size_t r = 0; r < cloud.rows; ++r) {
-    for (std::size_t c = 0; c < cloud.cols; ++c) {
-      const Eigen::Vector3f p = cloud.at(r, c);
-      if (!p.allFinite()) continue;
-      const float range_sq = p.squaredNorm();
-      if (range_sq < min_sq || range_sq > max_sq) continue;
-      const Eigen::Vector3f a = rotation * p;
-      if (a.z() >= 0.0f || a.x() < 0.0f || a.x() >= x_end) continue;
-      const std::size_t j = std::min(n - 1, static_cast<std::size_t>(a.x() * inverse_step));
-      const std::size_t k = (a.x() >= path_x[j] || j == 0) ? j : j - 1;
-      const float x = std::clamp(a.x(), first_x, last_x);
-      const float y_path = segment_a[k] + segment_b[k] * x;
-      if (std::abs(a.y() - y_path) > half_width) continue;
-      ++count[j];
-      lowest[j] = std::min(lowest[j], a.z());
-    }
-  }
+  cloud.for_each([&](const Eigen::Vector3f& p, std::size_t) {
+    const float range_sq = p.squaredNorm();
+    if (!(range_sq >= min_sq && range_sq <= max_sq)) return;  // also NaN and infinite points
+    const float z = rotation.row(2).dot(p);  // height first: rejects half the points
+    if (z >= 0.0f) return;
+    const float x = rotation.row(0).dot(p);
+    if (x < 0.0f || x >= x_end) return;
+    const Eigen::Vector3f a(x, rotation.row(1).dot(p), z);
+    const std::size_t j = std::min(n - 1, static_cast<std::size_t>(a.x() * inverse_step));
+    const std::size_t k = (a.x() >= path_x[j] || j == 0) ? j : j - 1;
+    const float x_on_path = std::clamp(x, first_x, last_x);
+    if (std::abs(a.y() - (segment_a[k] + segment_b[k] * x_on_path)) > half_width) return;
+    ++count[j];
+    lowest[j] = std::min(lowest[j], a.z());
+  });
   std::vector<Sample> samples;
   for (std::size_t j = 0; j < n; ++j) {
     if (count[j] >= params.min_points_per_bin) samples.push_back({path[j].x(), lowest[j]});

@@ -8,7 +8,6 @@
 namespace flisp::ugv {
 
 namespace {
-constexpr std::size_t kMedianSamples = 4096;
 constexpr double kStandardGravityMps2 = 9.80665;
 }  // namespace
 
@@ -16,37 +15,47 @@ CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& par
   CloudSummary summary;
   summary.points = cloud.size();
   if (cloud.empty() || !cloud.check().empty()) return summary;
-  const std::size_t stride = std::max<std::size_t>(1, summary.points / kMedianSamples);
-  std::vector<float> sample;
-  sample.reserve(kMedianSamples + 1);
-  const double min_sq = params.min_point_range_m * params.min_point_range_m;
-  const double max_sq = params.max_point_range_m * params.max_point_range_m;
-  std::size_t until_sample = 0;
+  const float min_sq = static_cast<float>(params.min_point_range_m * params.min_point_range_m);
+  const float max_sq = static_cast<float>(params.max_point_range_m * params.max_point_range_m);
+  std::vector<float> ranges_sq;
+  auto count = [&](const Eigen::Vector3f& p, CloudSummary& into, bool keep_range) {
+    const float range_sq = p.squaredNorm();  // NaN or infinite when a coordinate is
+    if (std::isnan(range_sq)) {
+      ++into.nan_points;
+    } else if (std::isinf(range_sq)) {
+      ++into.inf_points;
+    } else {
+      if (range_sq >= min_sq && range_sq <= max_sq) ++into.in_range;
+      if (keep_range) ranges_sq.push_back(range_sq);
+    }
+  };
+
+  // The sample: every kSummaryStride-th column, staggered from row to row.
+  CloudSummary sampled;
+  std::size_t sampled_points = 0;
+  ranges_sq.reserve(summary.points / kSummaryStride + cloud.rows + 1);
   for (std::size_t r = 0; r < cloud.rows; ++r) {
-    for (std::size_t c = 0; c < cloud.cols; ++c) {
-      const Eigen::Vector3f p = cloud.at(r, c);
-      if (std::isnan(p.x()) || std::isnan(p.y()) || std::isnan(p.z())) {
-        ++summary.nan_points;
-        continue;
-      }
-      if (!p.allFinite()) {
-        ++summary.inf_points;
-        continue;
-      }
-      const double range_sq = p.cast<double>().squaredNorm();
-      if (range_sq >= min_sq && range_sq <= max_sq) ++summary.in_range;
-      if (until_sample == 0) {
-        sample.push_back(static_cast<float>(range_sq));
-        until_sample = stride;
-      }
-      --until_sample;
+    for (std::size_t c = (3 * r) % kSummaryStride % std::max<std::size_t>(1, cloud.cols); c < cloud.cols;
+         c += kSummaryStride) {
+      count(cloud.at(r, c), sampled, true);
+      ++sampled_points;
     }
   }
-  if (!sample.empty()) {
-    auto middle = sample.begin() + static_cast<std::ptrdiff_t>(sample.size() / 2);
-    std::nth_element(sample.begin(), middle, sample.end());
+  if (!ranges_sq.empty()) {
+    auto middle = ranges_sq.begin() + static_cast<std::ptrdiff_t>(ranges_sq.size() / 2);
+    std::nth_element(ranges_sq.begin(), middle, ranges_sq.end());
     summary.median_range_m = std::sqrt(static_cast<double>(*middle));
   }
+  const double scale = static_cast<double>(summary.points) / static_cast<double>(std::max<std::size_t>(1, sampled_points));
+  const bool conclusive = sampled.inf_points == 0 &&
+                          static_cast<double>(sampled.in_range) * scale >= 4.0 * static_cast<double>(params.min_valid_points);
+  if (conclusive) {
+    summary.nan_points = static_cast<std::size_t>(std::lround(static_cast<double>(sampled.nan_points) * scale));
+    summary.in_range = static_cast<std::size_t>(std::lround(static_cast<double>(sampled.in_range) * scale));
+    return summary;
+  }
+  cloud.for_each([&](const Eigen::Vector3f& p, std::size_t) { count(p, summary, false); });
+  summary.exact = true;
   return summary;
 }
 

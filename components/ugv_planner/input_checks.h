@@ -12,16 +12,20 @@
 
 namespace flisp::ugv {
 
-/// What one pass over the cloud found.
+/// What the cloud holds. Counted on a sample of one point in kSummaryStride (scaled
+/// up, exact = false) when that sample is conclusive: plenty of points in range,
+/// none infinite. Otherwise, as for any suspicious cloud, on every point (exact).
 struct CloudSummary {
   std::size_t points = 0;       ///< rows * cols
-  std::size_t nan_points = 0;   ///< any coordinate NaN (no return)
-  std::size_t inf_points = 0;   ///< any coordinate infinite (and none NaN)
+  std::size_t nan_points = 0;   ///< a coordinate NaN (no return)
+  std::size_t inf_points = 0;   ///< a coordinate infinite, none NaN
   std::size_t in_range = 0;     ///< finite, range in [min_point_range_m, max_point_range_m]
-  double median_range_m = 0.0;  ///< of the finite points (from a sample of at most 4096)
+  double median_range_m = 0.0;  ///< of the finite points of the sample
+  bool exact = false;           ///< counted on every point
 };
+constexpr std::size_t kSummaryStride = 8;
 
-/// One pass over the cloud. Never throws; an empty or malformed view gives zeros.
+/// Never throws; an empty or malformed view gives zeros.
 CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& params);
 
 /// "" when the cloud can be planned on, else why not: empty, malformed layout, no

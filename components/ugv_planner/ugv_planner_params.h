@@ -80,7 +80,8 @@ struct BinningParams {
   double step_lambda_m_per_rad3 = 3.0;
   double step_c3_m = 1.265625;
   double step_mu_m_per_rad = -0.7;
-  /// Eq. (3) must stay in [step_min_m, horizon_m] for |yaw| in [0, pi/2].
+  /// validate() requires eq. (3) to stay in [step_min_m, horizon_m] for |yaw| in
+  /// [0, pi/2], the range eq. (1) can give.
   double step_min_m = 0.25;
   /// Bins cover x in [0, horizon_m) of the tunnel-aligned frame (prototype: 55 m).
   double horizon_m = 55.0;

@@ -101,6 +101,7 @@ class ReaderListener : public dds::DataReaderListener {
 
 struct DdsDomain::Impl : public dds::DomainParticipantListener {
   dds::DomainParticipant* participant = nullptr;
+  bool shared_memory = true;  // transport setting; data sharing needs it too
   dds::Publisher* publisher = nullptr;
   dds::Subscriber* subscriber = nullptr;
 
@@ -251,7 +252,9 @@ class Writer : public DdsWriter {
         topic_name_(topic_name),
         matches_(domain.participant->guid()),
         listener_(matches_) {
-    writer_ = domain.publisher->create_datawriter(topic, writer_qos(qos, user_data), &listener_,
+    dds::DataWriterQos dds_qos = writer_qos(qos, user_data);
+    if (!domain.shared_memory) dds_qos.data_sharing().off();  // no shared memory at all
+    writer_ = domain.publisher->create_datawriter(topic, dds_qos, &listener_,
                                                   dds::StatusMask::publication_matched());
     if (writer_ == nullptr) {
       domain.release_topic(topic_name);
@@ -290,8 +293,10 @@ class Reader : public DdsReader {
         create_(std::move(create)),
         destroy_(std::move(destroy)),
         deliver_(std::move(deliver)) {
+    dds::DataReaderQos dds_qos = reader_qos(qos);
+    if (!domain.shared_memory) dds_qos.data_sharing().off();
     reader_ = domain.subscriber->create_datareader(
-        topic, reader_qos(qos), &listener_,
+        topic, dds_qos, &listener_,
         dds::StatusMask::subscription_matched() << dds::StatusMask::data_available());
     if (reader_ == nullptr) {
       domain.release_topic(topic_name);
@@ -332,6 +337,7 @@ class Reader : public DdsReader {
 DdsDomain::DdsDomain(uint32_t domain_id, const TransportSpec& transport,
                      const std::string& participant_name, const std::string& participant_info)
     : impl_(std::make_unique<Impl>()) {
+  impl_->shared_memory = transport.shared_memory;
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The listener is attached after the pointer is stored: discovery callbacks use it.
   impl_->participant = factory->create_participant(

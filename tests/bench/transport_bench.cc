@@ -1406,15 +1406,19 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     const TransportStep* fw = find_row(report, "framework", bytes, "max");
     const TransportStep* raw = find_row(report, "raw_dds", bytes, "max");
     if (fw == nullptr || raw == nullptr) continue;
-    report.findings.push_back(
-        "highest sustained rate, " + size_label(bytes) + ": framework " +
-        rate_text(fw->sustainable ? fw->target_hz : 0.0) + " vs raw " +
-        rate_text(raw->sustainable ? raw->target_hz : 0.0) +
-        " (ladder step). The framework's DDS listener hands each sample at once to the sink's "
-        "executor queue (" + std::to_string(qos.depth) + " slots, oldest dropped), so a stall of "
-        "the executor thread longer than " + std::to_string(qos.depth) + " periods loses samples; "
-        "raw code takes on the listener thread, and while it is busy samples wait in Fast DDS' "
-        "shared-memory port queue (512 by default). Rerun with --depth 64 to see the queue's share");
+    const double fw_hz = fw->sustainable ? fw->target_hz : 0.0;
+    const double raw_hz = raw->sustainable ? raw->target_hz : 0.0;
+    std::string line = "highest sustained rate (ladder step), " + size_label(bytes) +
+                       ": framework " + rate_text(fw_hz) + " vs raw " + rate_text(raw_hz);
+    if (fw_hz < raw_hz) {
+      line += ". Where the framework loses first: its DDS listener hands each sample at once to "
+              "the sink's executor queue (" + std::to_string(qos.depth) + " slots, oldest "
+              "dropped), so a stall of the executor thread longer than " +
+              std::to_string(qos.depth) + " periods loses samples; raw code takes on the listener "
+              "thread, and while it is busy samples wait in Fast DDS' shared-memory port queue "
+              "(512 by default). --depth 64 shows the queue's share";
+    }
+    report.findings.push_back(line);
   }
   for (const std::string& line : deserialisation_findings(options.quick ? 30 : 300)) {
     report.findings.push_back(line);

@@ -468,10 +468,18 @@ TEST_CASE("malformed buffers fail with field path and offset", "[introspection][
   SECTION("sequence count beyond the buffer") {
     Bytes bad = good;
     const std::size_t count = find_string(bad, "x") - 8;  // fields count, then the first name's length
+    put_u32_le(bad, count, 31);  // within the bound of 32, beyond the bytes left
+    CHECK(decode_error<msg::PointCloud>(bad) ==
+          "PointCloud.fields: sequence count 31 x 16 bytes minimum exceeds remaining " +
+              std::to_string(bad.size() - count - 4) + " bytes at offset " + std::to_string(count));
+  }
+  SECTION("sequence count beyond the IDL bound") {
+    Bytes bad = good;
+    const std::size_t count = find_string(bad, "x") - 8;
     put_u32_le(bad, count, 100000000);
     CHECK(decode_error<msg::PointCloud>(bad) ==
-          "PointCloud.fields: sequence count 100000000 x 16 bytes minimum exceeds remaining " +
-              std::to_string(bad.size() - count - 4) + " bytes at offset " + std::to_string(count));
+          "PointCloud.fields: sequence count 100000000 exceeds its bound 32 at offset " +
+              std::to_string(count));
   }
   SECTION("enum value out of range") {
     Bytes bad = good;
