@@ -213,14 +213,16 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
       const long r0 = static_cast<long>(crop.grid_index[pick] / cloud.cols);
       const long c0 = static_cast<long>(crop.grid_index[pick] % cloud.cols);
       CovarianceAccumulator acc;
-      acc.origin = cloud.at(static_cast<std::size_t>(r0), static_cast<std::size_t>(c0)).cast<double>();
+      acc.origin =
+          cloud.at(static_cast<std::size_t>(r0), static_cast<std::size_t>(c0)).cast<double>();
       for (long dr = -radius; dr <= radius; ++dr) {
         const long r = r0 + dr * step;
         if (r < 0 || r >= rows) continue;
         for (long dc = -radius; dc <= radius; ++dc) {
           const long c = c0 + dc * step;
           if (c < 0 || c >= cols) continue;
-          const Eigen::Vector3f q = cloud.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+          const Eigen::Vector3f q =
+              cloud.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
           if (!finite(q)) continue;
           const Eigen::Vector3d qd = q.cast<double>();
           if ((qd - acc.origin).squaredNorm() > max_distance_sq) continue;
@@ -241,7 +243,8 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
     const Eigen::Vector3d p = crop.points_level[pick].cast<double>();
     grid.within(p, params.normal_radius_m, &near);
     if (near.size() > params.normal_neighbours) {
-      std::nth_element(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(params.normal_neighbours),
+      std::nth_element(near.begin(),
+                       near.begin() + static_cast<std::ptrdiff_t>(params.normal_neighbours),
                        near.end());
       near.resize(params.normal_neighbours);
     }
@@ -275,10 +278,9 @@ WallYaw yaw_from_wall_normals(std::vector<SurfaceNormal> normals, const Attitude
     return yaw;
   }
   const std::size_t used = std::min(params.wall_normals_used, normals.size());
-  std::nth_element(normals.begin(), normals.begin() + static_cast<std::ptrdiff_t>(used - 1),
-                   normals.end(), [](const SurfaceNormal& a, const SurfaceNormal& b) {
-                     return a.curvature < b.curvature;
-                   });
+  std::nth_element(
+      normals.begin(), normals.begin() + static_cast<std::ptrdiff_t>(used - 1), normals.end(),
+      [](const SurfaceNormal& a, const SurfaceNormal& b) { return a.curvature < b.curvature; });
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (std::size_t i = 0; i < used; ++i) sum += normals[i].normal_level;
   yaw.normals_used = used;
@@ -309,7 +311,8 @@ Eigen::Quaterniond fuse_yaw(const Eigen::Quaterniond& level_from_lidar, double y
 TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad,
                                             const AttitudeParams& params) {
   TunnelCrossSection section;
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   std::vector<Eigen::Vector2d> points;
   points.reserve(crop.points_level.size());
   for (const auto& p : crop.points_level) {
@@ -348,7 +351,8 @@ TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad
     sum_sq += e * e;
   }
   section.points = inliers.size();
-  section.rms_m = inliers.empty() ? first_rms : std::sqrt(sum_sq / static_cast<double>(inliers.size()));
+  section.rms_m =
+      inliers.empty() ? first_rms : std::sqrt(sum_sq / static_cast<double>(inliers.size()));
   section.centre_y_m = circle.centre.x();
   section.centre_z_m = circle.centre.y();
   section.radius_m = circle.radius;
@@ -375,7 +379,8 @@ TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad
   return section;
 }
 
-AttitudeEstimate estimate_attitude(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+AttitudeEstimate estimate_attitude(const CloudView& cloud,
+                                   const Eigen::Vector3d& specific_force_mps2,
                                    const AttitudeParams& params) {
   AttitudeEstimate estimate;
   estimate.roll_pitch = roll_pitch_from_specific_force(specific_force_mps2);

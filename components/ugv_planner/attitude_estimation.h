@@ -74,7 +74,7 @@ double yaw_from_wall_normal(const Eigen::Vector3d& wall_normal_level);
 /// lowest curvature are summed and normalised (the prototype's selection).
 struct WallYaw {
   bool valid = false;
-  double yaw_rad = 0.0;                                 ///< eq. (1); 0 when not valid
+  double yaw_rad = 0.0;                                          ///< eq. (1); 0 when not valid
   Eigen::Vector3d wall_normal_level = Eigen::Vector3d::UnitY();  ///< summed, unit
   std::size_t normals_estimated = 0;
   std::size_t normals_used = 0;
@@ -97,9 +97,9 @@ struct TunnelCrossSection {
   double centre_y_m = 0.0;  ///< tunnel axis, aligned frame (the LiDAR is at y = 0)
   double centre_z_m = 0.0;  ///< axis height above the LiDAR
   double radius_m = 0.0;
-  double rms_m = 0.0;       ///< of the radial residuals of the inliers
-  std::size_t points = 0;   ///< inliers used
-  std::string reason;       ///< why not valid
+  double rms_m = 0.0;      ///< of the radial residuals of the inliers
+  std::size_t points = 0;  ///< inliers used
+  std::string reason;      ///< why not valid
 };
 TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad,
                                             const AttitudeParams& params);
@@ -118,7 +118,8 @@ struct AttitudeEstimate {
 /// Runs the whole stage. Preconditions: the cloud passed check_cloud() and the
 /// specific force check_specific_force(). Never throws on bad data: the parts it
 /// could not estimate are marked not valid with a reason.
-AttitudeEstimate estimate_attitude(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+AttitudeEstimate estimate_attitude(const CloudView& cloud,
+                                   const Eigen::Vector3d& specific_force_mps2,
                                    const AttitudeParams& params);
 
 }  // namespace flisp::ugv

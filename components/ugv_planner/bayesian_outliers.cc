@@ -31,8 +31,8 @@ double outlier_posterior(double error_m, const OutlierParams& params) {
   // log p(eps | S) of eq. (13a)/(13b), without the common -log(sqrt(2 pi)).
   const double sn = params.sigma_normal_m;
   const double so = params.sigma_outlier_m;
-  const double log_normal = -std::log(sn) - error_m * error_m / (2.0 * sn * sn) +
-                            std::log(1.0 - params.outlier_prior);
+  const double log_normal =
+      -std::log(sn) - error_m * error_m / (2.0 * sn * sn) + std::log(1.0 - params.outlier_prior);
   const double log_outlier =
       -std::log(so) - error_m * error_m / (2.0 * so * so) + std::log(params.outlier_prior);
   return 1.0 / (1.0 + std::exp(log_normal - log_outlier));  // Eq. (14)
@@ -54,11 +54,14 @@ OutlierCorrection correct_outliers(const std::vector<Eigen::Vector2d>& input,
   const std::size_t first = 2;
   const std::size_t last = n - 3;  // inclusive
   for (std::size_t i = first; i <= last; ++i) {
-    result.first_posterior[i] = outlier_posterior(path[i].y() - predict_from_neighbours(path, i), params);
+    result.first_posterior[i] =
+        outlier_posterior(path[i].y() - predict_from_neighbours(path, i), params);
   }
   // Each round corrects one point, each point at most once (as in Algorithm 1's
-  // single visit), and only if the correction lowers the neighbourhood's errors, so
-  // a pattern eq. (10)-(11) cannot explain is left alone rather than smeared.
+  // single visit). A correction must explain more than the point's own error: the
+  // squared errors of its neighbourhood must drop by more than eps_i^2, as they do
+  // when the neighbours' predictions ran through a spike. A point beside a pattern
+  // eq. (10)-(11) cannot explain (two equal spikes) is so left alone, not smeared.
   std::vector<bool> done(n, false);
   for (std::size_t round = 0; round < n; ++round) {
     std::size_t best = n;
@@ -69,7 +72,8 @@ OutlierCorrection correct_outliers(const std::vector<Eigen::Vector2d>& input,
       const double prediction = predict_from_neighbours(path, i);  // Eq. (10)-(11)
       const double error = path[i].y() - prediction;               // Eq. (12)
       if (std::abs(error) <= params.min_error_m) continue;
-      if (outlier_posterior(error, params) <= params.posterior_threshold) continue;  // Eq. (13)-(14)
+      if (outlier_posterior(error, params) <= params.posterior_threshold)
+        continue;  // Eq. (13)-(14)
       // Gain: the drop of the squared errors of i's neighbourhood if i is corrected.
       const std::size_t lo = i >= first + 2 ? i - 2 : first;
       const std::size_t hi = std::min(last, i + 2);
@@ -80,7 +84,7 @@ OutlierCorrection correct_outliers(const std::vector<Eigen::Vector2d>& input,
       double after = 0.0;
       for (std::size_t k = lo; k <= hi; ++k) after += squared_error(path, k);
       path[i].y() = original;
-      if (before - after > best_gain) {
+      if (before - after > error * error && before - after > best_gain) {
         best_gain = before - after;
         best = i;
         best_prediction = prediction;

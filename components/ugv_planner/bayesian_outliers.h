@@ -26,13 +26,13 @@ double outlier_posterior(double error_m, const OutlierParams& params);
 ///
 /// Points i in [2, n-3] (the paper's [3, n-2] counted from 1) are tested: error
 /// eps_i = y_i - y-hat_i (eq. 12), outlier when P(S_o | eps_i) > theta and
-/// |eps_i| > min_error_m, corrected to (x_i, y-hat_i). Algorithm 1 visits the points in index order, correcting in
-/// place; then a spike's predecessor, whose backward prediction goes through the
-/// spike, is "corrected" towards it before the spike itself is reached (a 1 m spike
-/// turns into two of 1 m). So the same test and correction are applied worst first:
-/// each round corrects the outlier whose correction most reduces the squared errors
-/// of its neighbourhood (i-2 .. i+2), then re-evaluates, until none is left.
-/// Paths shorter than min_path_points are returned unchanged (skipped = true).
+/// |eps_i| > min_error_m, corrected to (x_i, y-hat_i). Algorithm 1 visits the points in index
+/// order, correcting in place; then a spike's predecessor, whose backward prediction goes through
+/// the spike, is "corrected" towards it before the spike itself is reached (a 1 m spike turns into
+/// two of 1 m). So the same test and correction are applied worst first: each round corrects the
+/// outlier whose correction most reduces the squared errors of its neighbourhood (i-2 .. i+2), then
+/// re-evaluates, until none is left. Paths shorter than min_path_points are returned unchanged
+/// (skipped = true).
 struct OutlierCorrection {
   std::vector<Eigen::Vector2d> path;    ///< P'_initial
   std::vector<std::size_t> corrected;   ///< indices corrected, in order of correction

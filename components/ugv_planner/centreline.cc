@@ -14,7 +14,8 @@ std::vector<Eigen::Vector2d> centreline(const std::vector<Eigen::Vector2d>& left
   }
   std::vector<Eigen::Vector2d> path;
   path.reserve(left.size());
-  for (std::size_t i = 0; i < left.size(); ++i) path.push_back(0.5 * (left[i] + right[i]));  // Eq. (9)
+  for (std::size_t i = 0; i < left.size(); ++i)
+    path.push_back(0.5 * (left[i] + right[i]));  // Eq. (9)
   return path;
 }
 

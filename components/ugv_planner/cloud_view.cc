@@ -47,8 +47,7 @@ std::string CloudView::check() const {
   }
   if (rows > 1 && row_step_bytes < cols * point_step_bytes) {
     return "cloud view row_step_bytes = " + std::to_string(row_step_bytes) + " < cols (" +
-           std::to_string(cols) + ") * point_step_bytes (" + std::to_string(point_step_bytes) +
-           ")";
+           std::to_string(cols) + ") * point_step_bytes (" + std::to_string(point_step_bytes) + ")";
   }
   return "";
 }

@@ -25,11 +25,13 @@ namespace flisp::ugv {
 ///
 /// The view does not own the memory, which must outlive it. Coordinates are read
 /// with memcpy, so the buffer needs no particular alignment. Only float32
-/// coordinates are supported; a float64 cloud must be converted first.
+/// coordinates in the machine's byte order are supported; a float64 or big-endian
+/// cloud must be converted first.
 ///
 /// Example, from a flisp::msg::PointCloud (components/point_cloud_utils):
 /// @code
-///   const auto layout = flisp::cloud::XyzLayout::of(msg);  // throws if no float32 x/y/z
+///   const auto layout = flisp::cloud::XyzLayout::of(msg);  // throws if x/y/z are missing
+///   if (layout.is_double || msg.is_bigendian()) { /* convert first */ }
 ///   const auto view = CloudView::interleaved(msg.data().data(), layout.point_step,
 ///       msg.row_step(), layout.offsets[0], layout.offsets[1], layout.offsets[2],
 ///       msg.height(), msg.width(), msg.height() > 1);

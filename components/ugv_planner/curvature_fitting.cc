@@ -30,8 +30,9 @@ SlopeVariance slope_variance(const std::vector<Eigen::Vector2d>& edge,
   result.points = edge.size();
   if (edge.size() < params.min_edge_points) return result;
   const std::size_t n = edge.size();
-  result.spacing = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::lround(params.slope_spacing_fraction * static_cast<double>(n))));
+  result.spacing =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(params.slope_spacing_fraction *
+                                                                    static_cast<double>(n))));
   std::vector<double> slopes;
   for (std::size_t i = 0; i + result.spacing < n; ++i) {
     const double dx = edge[i + result.spacing].x() - edge[i].x();
@@ -119,8 +120,8 @@ FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter
       std::ostringstream out;
       out << "no tunnel boundaries ahead: the left edge has " << left_points.size()
           << " continuous boundary points, the right " << right_points.size() << " (need "
-          << params.min_edge_points
-          << " in the band z in [" << bins.band_min_z_m << ", " << bins.band_max_z_m << "] m)";
+          << params.min_edge_points << " in the band z in [" << bins.band_min_z_m << ", "
+          << bins.band_max_z_m << "] m)";
       if (!none) out << " and the tunnel diameter is unknown";
       fit.reason = out.str();
       return fit;
@@ -141,7 +142,8 @@ FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter
     auto inferred = [&](const EdgeModel& own, const EdgeModel& opposite, double side) {
       if (own.valid) return Eigen::Vector2d(x, own.value_m(x));
       const double slope = opposite.slope(x);
-      return Eigen::Vector2d(x, opposite.value_m(x) + side * tunnel_diameter_m * std::sqrt(1.0 + slope * slope));
+      return Eigen::Vector2d(
+          x, opposite.value_m(x) + side * tunnel_diameter_m * std::sqrt(1.0 + slope * slope));
     };
     const bool left_measured = !fit.left_from_opposite && bins.left[j].valid;
     const bool right_measured = !fit.right_from_opposite && bins.right[j].valid;

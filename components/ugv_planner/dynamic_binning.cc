@@ -48,7 +48,8 @@ BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& al
     const float x = rotation.row(0).dot(p);
     if (x < 0.0f || x >= horizon) return;
     const Eigen::Vector3f a(x, rotation.row(1).dot(p), z);
-    const std::size_t j = std::min(count - 1, static_cast<std::size_t>(a.x() * inverse_step));  // Eq. (4)
+    const std::size_t j =
+        std::min(count - 1, static_cast<std::size_t>(a.x() * inverse_step));  // Eq. (4)
     ++bins.band_points[j];
     EdgePoint& left = bins.left[j];    // Eq. (5): largest y
     EdgePoint& right = bins.right[j];  // Eq. (5): smallest y

@@ -40,9 +40,9 @@ struct BoundaryBins {
   double step_m = 0.0;
   double band_min_z_m = 0.0;
   double band_max_z_m = 0.0;
-  std::vector<EdgePoint> left;               ///< per bin, largest y
-  std::vector<EdgePoint> right;              ///< per bin, smallest y
-  std::vector<std::uint32_t> band_points;    ///< per bin, candidates seen
+  std::vector<EdgePoint> left;             ///< per bin, largest y
+  std::vector<EdgePoint> right;            ///< per bin, smallest y
+  std::vector<std::uint32_t> band_points;  ///< per bin, candidates seen
   /// First bin discarded by the continuity stop (size() when the edge never stopped).
   std::size_t left_stop_bin = 0;
   std::size_t right_stop_bin = 0;

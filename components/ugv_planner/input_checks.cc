@@ -35,8 +35,8 @@ CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& par
   std::size_t sampled_points = 0;
   ranges_sq.reserve(summary.points / kSummaryStride + cloud.rows + 1);
   for (std::size_t r = 0; r < cloud.rows; ++r) {
-    for (std::size_t c = (3 * r) % kSummaryStride % std::max<std::size_t>(1, cloud.cols); c < cloud.cols;
-         c += kSummaryStride) {
+    for (std::size_t c = (3 * r) % kSummaryStride % std::max<std::size_t>(1, cloud.cols);
+         c < cloud.cols; c += kSummaryStride) {
       count(cloud.at(r, c), sampled, true);
       ++sampled_points;
     }
@@ -46,12 +46,16 @@ CloudSummary summarize_cloud(const CloudView& cloud, const InputCheckParams& par
     std::nth_element(ranges_sq.begin(), middle, ranges_sq.end());
     summary.median_range_m = std::sqrt(static_cast<double>(*middle));
   }
-  const double scale = static_cast<double>(summary.points) / static_cast<double>(std::max<std::size_t>(1, sampled_points));
-  const bool conclusive = sampled.inf_points == 0 &&
-                          static_cast<double>(sampled.in_range) * scale >= 4.0 * static_cast<double>(params.min_valid_points);
+  const double scale = static_cast<double>(summary.points) /
+                       static_cast<double>(std::max<std::size_t>(1, sampled_points));
+  const bool conclusive =
+      sampled.inf_points == 0 && static_cast<double>(sampled.in_range) * scale >=
+                                     4.0 * static_cast<double>(params.min_valid_points);
   if (conclusive) {
-    summary.nan_points = static_cast<std::size_t>(std::lround(static_cast<double>(sampled.nan_points) * scale));
-    summary.in_range = static_cast<std::size_t>(std::lround(static_cast<double>(sampled.in_range) * scale));
+    summary.nan_points =
+        static_cast<std::size_t>(std::lround(static_cast<double>(sampled.nan_points) * scale));
+    summary.in_range =
+        static_cast<std::size_t>(std::lround(static_cast<double>(sampled.in_range) * scale));
     return summary;
   }
   cloud.for_each([&](const Eigen::Vector3f& p, std::size_t) { count(p, summary, false); });
@@ -70,8 +74,8 @@ std::string check_cloud(const CloudView& cloud, const CloudSummary& summary,
   if (!layout.empty()) return layout;
   const std::size_t finite = summary.points - summary.nan_points - summary.inf_points;
   if (finite == 0) {
-    out << "no point of the " << summary.points << " has finite coordinates ("
-        << summary.nan_points << " NaN, " << summary.inf_points << " infinite)";
+    out << "no point of the " << summary.points << " has finite coordinates (" << summary.nan_points
+        << " NaN, " << summary.inf_points << " infinite)";
     return out.str();
   }
   if (summary.median_range_m < params.plausible_median_range_min_m) {

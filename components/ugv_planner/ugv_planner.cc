@@ -1,5 +1,6 @@
 #include "components/ugv_planner/ugv_planner.h"
 
+#include <cmath>
 #include <sstream>
 
 #include "components/ugv_planner/attitude_estimation.h"
@@ -58,8 +59,8 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     if (std::abs(estimated - attitude.tunnel_diameter_m) >
         params.attitude.diameter_mismatch_fraction * attitude.tunnel_diameter_m) {
       std::ostringstream out;
-      out << "the walls fit a diameter of " << estimated << " m, the configured tunnel_diameter_m is "
-          << attitude.tunnel_diameter_m << " m";
+      out << "the walls fit a diameter of " << estimated
+          << " m, the configured tunnel_diameter_m is " << attitude.tunnel_diameter_m << " m";
       warnings.push_back(out.str());
     }
   }
@@ -69,8 +70,9 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     ScopedStageTimer timer(plan.timings, "binning");
     plan.step_m = dynamic_step_m(attitude.yaw.yaw_rad, params.binning);
     const double half = params.binning.edge_band_half_height_m;
-    bins = bin_boundaries(cloud, attitude.aligned_from_lidar, plan.step_m, section.centre_z_m - half,
-                          section.centre_z_m + half, params.binning, params.input);
+    bins =
+        bin_boundaries(cloud, attitude.aligned_from_lidar, plan.step_m, section.centre_z_m - half,
+                       section.centre_z_m + half, params.binning, params.input);
     assign_walls(bins, section.centre_y_m, 0.5 * attitude.tunnel_diameter_m);
     apply_edge_continuity(bins, params.binning.edge_max_jump_m);
   }
@@ -111,7 +113,8 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
     plan.path_m.reserve(corrected.path.size());
     for (const Eigen::Vector2d& p : corrected.path) {
-      plan.path_m.push_back(lidar_from_aligned * Eigen::Vector3d(p.x(), p.y(), used.height_m(p.x())));
+      plan.path_m.push_back(lidar_from_aligned *
+                            Eigen::Vector3d(p.x(), p.y(), used.height_m(p.x())));
     }
   }
   for (const Eigen::Vector3d& p : plan.path_m) {

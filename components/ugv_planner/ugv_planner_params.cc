@@ -19,8 +19,8 @@ class Checker {
     const bool ok = (open_low ? value > lo : value >= lo) && value <= hi;
     if (ok) return;
     std::ostringstream out;
-    out << field << " = " << value << " is outside " << (open_low ? "(" : "[") << lo << ", "
-        << hi << "]" << (unit[0] != '\0' ? " " : "") << unit;
+    out << field << " = " << value << " is outside " << (open_low ? "(" : "[") << lo << ", " << hi
+        << "]" << (unit[0] != '\0' ? " " : "") << unit;
     message_ = out.str();
   }
   void count(const char* field, std::size_t value, std::size_t lo, std::size_t hi) {
@@ -53,8 +53,8 @@ std::string UgvPlannerParams::validate() const {
   c.range("input.min_point_range_m", in.min_point_range_m, 0.0, 10.0, "m");
   c.range("input.max_point_range_m", in.max_point_range_m, in.min_point_range_m, 100000.0, "m",
           true);
-  c.range("input.plausible_median_range_min_m", in.plausible_median_range_min_m, 0.0, 100.0,
-          "m", true);
+  c.range("input.plausible_median_range_min_m", in.plausible_median_range_min_m, 0.0, 100.0, "m",
+          true);
   c.range("input.plausible_median_range_max_m", in.plausible_median_range_max_m,
           in.plausible_median_range_min_m, 100000.0, "m", true);
   c.range("input.specific_force_min_mps2", in.specific_force_min_mps2, 0.0, 9.8, "m/s^2", true);
@@ -63,15 +63,14 @@ std::string UgvPlannerParams::validate() const {
 
   const AttitudeParams& at = attitude;
   c.range("attitude.wall_crop_half_length_m", at.wall_crop_half_length_m, 0.0, 50.0, "m", true);
-  c.range("attitude.wall_crop_min_elevation_rad", at.wall_crop_min_elevation_rad, -0.5, 1.0,
-          "rad");
+  c.range("attitude.wall_crop_min_elevation_rad", at.wall_crop_min_elevation_rad, -0.5, 1.0, "rad");
   c.count("attitude.wall_normal_samples", at.wall_normal_samples, 3, 100000);
   c.count("attitude.wall_normals_used", at.wall_normals_used, 1, at.wall_normal_samples);
   c.count("attitude.wall_min_normals", at.wall_min_normals, 1, at.wall_normal_samples);
   c.count("attitude.normal_window_radius_cells", at.normal_window_radius_cells, 1, 20);
   c.count("attitude.normal_window_step_cells", at.normal_window_step_cells, 1, 20);
-  c.range("attitude.normal_max_neighbour_distance_m", at.normal_max_neighbour_distance_m, 0.0,
-          10.0, "m", true);
+  c.range("attitude.normal_max_neighbour_distance_m", at.normal_max_neighbour_distance_m, 0.0, 10.0,
+          "m", true);
   c.range("attitude.normal_radius_m", at.normal_radius_m, 0.0, 10.0, "m", true);
   c.count("attitude.normal_neighbours", at.normal_neighbours, 3, 1000);
   c.range("attitude.tunnel_diameter_min_m", at.tunnel_diameter_min_m, 0.0, 1000.0, "m", true);
@@ -82,11 +81,9 @@ std::string UgvPlannerParams::validate() const {
             "attitude.tunnel_diameter_m = " + number(at.tunnel_diameter_m) +
                 " must be 0 (estimate) or within [attitude.tunnel_diameter_min_m, "
                 "attitude.tunnel_diameter_max_m] = [" +
-                number(at.tunnel_diameter_min_m) + ", " + number(at.tunnel_diameter_max_m) +
-                "] m");
+                number(at.tunnel_diameter_min_m) + ", " + number(at.tunnel_diameter_max_m) + "] m");
   c.range("attitude.cross_section_max_rms_m", at.cross_section_max_rms_m, 0.0, 10.0, "m", true);
-  c.range("attitude.diameter_mismatch_fraction", at.diameter_mismatch_fraction, 0.0, 1.0, "",
-          true);
+  c.range("attitude.diameter_mismatch_fraction", at.diameter_mismatch_fraction, 0.0, 1.0, "", true);
 
   const BinningParams& b = binning;
   c.range("binning.horizon_m", b.horizon_m, 0.0, 1000.0, "m", true);
@@ -128,12 +125,13 @@ std::string UgvPlannerParams::validate() const {
                 " must be at least fit.curve_degree + 1 = " + std::to_string(f.curve_degree + 1));
   c.range("fit.path_horizon_m", f.path_horizon_m, 0.0, b.horizon_m, "m (at most binning.horizon_m)",
           true);
-  c.range("fit.edge_separation_tolerance_fraction", f.edge_separation_tolerance_fraction, 0.0,
-          1.0, "", true);
+  c.range("fit.edge_separation_tolerance_fraction", f.edge_separation_tolerance_fraction, 0.0, 1.0,
+          "", true);
 
   const OutlierParams& o = outliers;
   c.range("outliers.outlier_prior", o.outlier_prior, 0.0, 1.0, "", true);
-  c.require(o.outlier_prior < 1.0, "outliers.outlier_prior = 1 leaves no normal points; use [0, 1)");
+  c.require(o.outlier_prior < 1.0,
+            "outliers.outlier_prior = 1 leaves no normal points; use [0, 1)");
   c.range("outliers.sigma_normal_m", o.sigma_normal_m, 0.0, 100.0, "m", true);
   c.range("outliers.sigma_outlier_m", o.sigma_outlier_m, o.sigma_normal_m, 1000.0,
           "m (above outliers.sigma_normal_m)", true);

@@ -74,10 +74,10 @@ constexpr uint64_t kFullLadderMinMessages = 50;
 constexpr uint64_t kQuickLadderMinMessages = 20;
 // A step is sustained when nothing is lost and the sender reached this share of the rate.
 constexpr double kMinAchievedFraction = 0.9;
-// Warm-up messages per size after the first one arrives (history reallocation, page faults).
-constexpr int kWarmupMessages = 5;
-constexpr int kQuickWarmupMessages = 2;
+// Between warm-up messages until the first one arrives.
 constexpr auto kWarmupPeriod = std::chrono::milliseconds(50);
+// Between the warm-up messages that fill every history slot.
+constexpr auto kWarmupFillPeriod = std::chrono::milliseconds(10);
 constexpr auto kStartTimeout = std::chrono::seconds(30);
 constexpr auto kReplyTimeout = std::chrono::seconds(20);
 constexpr auto kDrainLimit = std::chrono::seconds(5);
@@ -740,7 +740,11 @@ struct Plan {
   uint64_t ladder_min_messages = kFullLadderMinMessages;
   bool retry_failed_step = true;  // run a failed ladder step once more (not in quick runs)
   Clock::duration drain_quiet = kDrainQuietMin;
-  int warmup_messages = kWarmupMessages;
+  // Messages sent after the first arrives, at a new size: enough to use every
+  // writer and reader history slot once (PREALLOCATED_WITH_REALLOC grows each
+  // slot on its first larger sample: at depth 64 that made 1 MiB samples take
+  // 4-5 ms until all slots had grown).
+  uint32_t warmup_messages = 0;
   std::function<bool()> cancelled;
 
   void check_cancelled() const {
@@ -854,7 +858,8 @@ void print_step(std::ostream& out, const TransportStep& s, const std::string& no
   out.flush();
 }
 
-// Sends until the sink has received one message, then a few more; discards them.
+// Sends until the sink has received one message (discovery), then enough more
+// to use every history slot at this size; discards what arrived.
 void warm_up(Sender& sender, Sink& sink, const msg::PointCloud& cloud, const Plan& plan) {
   const auto deadline = Clock::now() + kStartTimeout;
   while (sink.count() == 0) {
@@ -866,10 +871,10 @@ void warm_up(Sender& sender, Sink& sink, const msg::PointCloud& cloud, const Pla
     sender.send();
     std::this_thread::sleep_for(kWarmupPeriod);
   }
-  for (int i = 0; i < plan.warmup_messages; ++i) {
+  for (uint32_t i = 0; i < plan.warmup_messages; ++i) {
     sender.prepare(cloud);
     sender.send();
-    std::this_thread::sleep_for(kWarmupPeriod);
+    std::this_thread::sleep_for(kWarmupFillPeriod);
   }
   drain(sink, static_cast<uint64_t>(plan.warmup_messages) + 1, 0, plan.drain_quiet);
   sink.take();
@@ -1273,11 +1278,13 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     plan.ladder_min_messages = kQuickLadderMinMessages;
     plan.retry_failed_step = false;
     plan.drain_quiet = kQuickDrainQuietMin;
-    plan.warmup_messages = kQuickWarmupMessages;
   } else {
     plan.ladder_hz.assign(kFullLadder_hz.begin(), kFullLadder_hz.end());
   }
   plan.cancelled = options.cancelled;
+  plan.warmup_messages = options.depth +
+                         static_cast<uint32_t>(std::max(core::runtime::kReaderExtraSamples,
+                                                        core::runtime::kWriterExtraSamples));
 
   IgnoreSigpipe ignore_sigpipe;
   ShmCleanup shm_cleanup;
@@ -1411,12 +1418,10 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     std::string line = "highest sustained rate (ladder step), " + size_label(bytes) +
                        ": framework " + rate_text(fw_hz) + " vs raw " + rate_text(raw_hz);
     if (fw_hz < raw_hz) {
-      line += ". Where the framework loses first: its DDS listener hands each sample at once to "
-              "the sink's executor queue (" + std::to_string(qos.depth) + " slots, oldest "
-              "dropped), so a stall of the executor thread longer than " +
-              std::to_string(qos.depth) + " periods loses samples; raw code takes on the listener "
-              "thread, and while it is busy samples wait in Fast DDS' shared-memory port queue "
-              "(512 by default). --depth 64 shows the queue's share";
+      line += ". Besides the DDS histories both cases have (KEEP_LAST " +
+              std::to_string(qos.depth) + "), the framework's sink queues each sample in its "
+              "executor (" + std::to_string(qos.depth) + " slots, oldest dropped), served by a "
+              "second thread that must be scheduled per sample; --depth N sets all of them";
     }
     report.findings.push_back(line);
   }

@@ -49,4 +49,5 @@ TEST_CASE("replacing the synthetic source by the PCD source changes only the con
                           "/scan.pcd, rate_hz: 20}}"),
       dir);
   CHECK_THAT(from_file, Catch::Contains("last 1x123 with 123 valid points"));
+  flisp::test::clean_dds_shared_memory();
 }

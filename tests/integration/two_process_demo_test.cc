@@ -79,4 +79,5 @@ TEST_CASE("two processes exchange 1 MiB clouds over shared memory and stop clean
   CHECK(producer.wait_exit(15s) == 0);
   CHECK(consumer.wait_exit(15s) == 0);
   std::filesystem::remove_all(dir);
+  flisp::test::clean_dds_shared_memory();
 }

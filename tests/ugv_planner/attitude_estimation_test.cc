@@ -16,7 +16,7 @@ using test::TunnelScan;
 using test::TunnelScanSpec;
 
 // Yaw tolerances, radians: noise-free scans, and 2 cm range noise with 10 % dropouts.
-constexpr double kYawToleranceRad = 0.003;       // 0.17 deg
+constexpr double kYawToleranceRad = 0.003;      // 0.17 deg
 constexpr double kNoisyYawToleranceRad = 0.01;  // 0.57 deg
 
 AttitudeEstimate estimate(const TunnelScan& scan, const AttitudeParams& params = AttitudeParams{}) {
@@ -32,8 +32,9 @@ TEST_CASE("roll and pitch from the specific force", "[attitude]") {
 
   // A LiDAR rolled by r and pitched by p (world_from_lidar = Ry(p) Rx(r)).
   const double r = 0.3, p = -0.15;
-  const Eigen::Matrix3d world_from_lidar =
-      (Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d world_from_lidar = (Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
+                                            Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()))
+                                               .toRotationMatrix();
   rp = roll_pitch_from_specific_force(world_from_lidar.transpose() * Eigen::Vector3d(0.0, 0.0, g));
   CHECK(rp.roll_rad == Approx(r));
   CHECK(rp.pitch_rad == Approx(p));
@@ -56,7 +57,8 @@ TEST_CASE("eq. (2): the fused attitude maps the LiDAR frame onto the tunnel's", 
                                             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
                                                .toRotationMatrix();
-  const RollPitch rp = roll_pitch_from_specific_force(world_from_lidar.transpose() * Eigen::Vector3d::UnitZ() * 9.8);
+  const RollPitch rp =
+      roll_pitch_from_specific_force(world_from_lidar.transpose() * Eigen::Vector3d::UnitZ() * 9.8);
   const Eigen::Quaterniond q_d = fuse_yaw(rp.level_from_lidar, yaw);
   CHECK(q_d.toRotationMatrix().isApprox(world_from_lidar, 1e-9));
   // The paper's form of the yaw quaternion: [cos(theta/2), 0, 0, sin(theta/2)].
@@ -148,7 +150,8 @@ TEST_CASE("the crop comes from the field of view, not the prototype's box", "[at
   CHECK(highest > 1.4f);
   CHECK(highest < 2.0f);
   // Normals are flipped towards +y, the lowest-curvature ones summed.
-  const auto normals = estimate_wall_normals(scan.view(), crop, Eigen::Quaterniond::Identity(), AttitudeParams{});
+  const auto normals =
+      estimate_wall_normals(scan.view(), crop, Eigen::Quaterniond::Identity(), AttitudeParams{});
   CHECK(normals.size() == 128);
   for (const auto& n : normals) {
     CHECK(n.normal_level.y() >= 0.0);
@@ -164,7 +167,8 @@ TEST_CASE("no walls in view, or not a tunnel", "[attitude]") {
     const AttitudeEstimate a = estimate(make_tunnel_scan(spec));
     CHECK_FALSE(a.yaw.valid);
     CHECK(a.yaw.yaw_rad == 0.0);
-    CHECK_THAT(a.yaw.reason, Catch::Contains("wall normals beside the LiDAR (need 30); yaw taken as 0"));
+    CHECK_THAT(a.yaw.reason,
+               Catch::Contains("wall normals beside the LiDAR (need 30); yaw taken as 0"));
     CHECK_FALSE(a.cross_section.valid);
     CHECK_THAT(a.cross_section.reason, Catch::Contains("no tunnel walls in view"));
     CHECK(a.tunnel_diameter_m == 0.0);
@@ -183,7 +187,8 @@ TEST_CASE("no walls in view, or not a tunnel", "[attitude]") {
     CHECK(yaw.reason == "only 10 wall normals beside the LiDAR (need 30); yaw taken as 0");
   }
   SECTION("normals of a floor carry no yaw") {
-    std::vector<SurfaceNormal> normals(40, SurfaceNormal{Eigen::Vector3d(0.0, 0.1, 1.0).normalized(), 0.0});
+    std::vector<SurfaceNormal> normals(
+        40, SurfaceNormal{Eigen::Vector3d(0.0, 0.1, 1.0).normalized(), 0.0});
     const WallYaw yaw = yaw_from_wall_normals(normals, AttitudeParams{});
     CHECK_FALSE(yaw.valid);
     CHECK_THAT(yaw.reason, Catch::Contains("floor or ceiling, not walls"));

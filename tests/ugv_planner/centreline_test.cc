@@ -26,12 +26,14 @@ TEST_CASE("eq. (9): the midpoint of each pair", "[centreline]") {
 
 // Stages 1-4 on a scan.
 std::vector<Eigen::Vector2d> centreline_of(const test::TunnelScan& scan) {
-  const AttitudeEstimate a = estimate_attitude(scan.view(), scan.specific_force_mps2(), AttitudeParams{});
+  const AttitudeEstimate a =
+      estimate_attitude(scan.view(), scan.specific_force_mps2(), AttitudeParams{});
   REQUIRE(a.cross_section.valid);
   const BinningParams params;
-  BoundaryBins bins = bin_boundaries(scan.view(), a.aligned_from_lidar, dynamic_step_m(a.yaw.yaw_rad, params),
-                                     a.cross_section.centre_z_m - 1.0, a.cross_section.centre_z_m + 1.0, params,
-                                     InputCheckParams{});
+  BoundaryBins bins =
+      bin_boundaries(scan.view(), a.aligned_from_lidar, dynamic_step_m(a.yaw.yaw_rad, params),
+                     a.cross_section.centre_z_m - 1.0, a.cross_section.centre_z_m + 1.0, params,
+                     InputCheckParams{});
   assign_walls(bins, a.cross_section.centre_y_m, 0.5 * a.tunnel_diameter_m);
   apply_edge_continuity(bins, params.edge_max_jump_m);
   const FittedBoundaries fit = fit_boundaries(bins, a.tunnel_diameter_m, CurvatureFitParams{});

@@ -23,7 +23,8 @@ TEST_CASE("interleaved and planar views read the same points", "[cloud_view]") {
     interleaved.insert(interleaved.end(), {v, 10 + v, 20 + v, -1.0f, -2.0f});  // 20-byte points
   }
   const CloudView planar = CloudView::planar(xs.data(), ys.data(), zs.data(), rows, cols, true);
-  const CloudView strided = CloudView::interleaved(interleaved.data(), 20, 20 * cols, 0, 4, 8, rows, cols, true);
+  const CloudView strided =
+      CloudView::interleaved(interleaved.data(), 20, 20 * cols, 0, 4, 8, rows, cols, true);
   REQUIRE(planar.check().empty());
   REQUIRE(strided.check().empty());
   CHECK(planar.size() == 12);
@@ -49,9 +50,9 @@ TEST_CASE("a view of a flisp::msg::PointCloud reads its buffer in place", "[clou
     for (uint32_t c = 0; c < 3; ++c) cloud::set_xyzi(cloud, r, c, 1.0f * c, 2.0f * r, 3.0f, 99.0f);
   }
   const cloud::XyzLayout layout = cloud::XyzLayout::of(cloud);
-  const CloudView view = CloudView::interleaved(cloud.data().data(), layout.point_step, cloud.row_step(),
-                                                layout.offsets[0], layout.offsets[1], layout.offsets[2],
-                                                cloud.height(), cloud.width(), cloud.height() > 1);
+  const CloudView view = CloudView::interleaved(
+      cloud.data().data(), layout.point_step, cloud.row_step(), layout.offsets[0],
+      layout.offsets[1], layout.offsets[2], cloud.height(), cloud.width(), cloud.height() > 1);
   REQUIRE(view.check().empty());
   CHECK(view.x == cloud.data().data());  // no copy
   CHECK(view.at(1, 2) == Eigen::Vector3f(2.0f, 2.0f, 3.0f));

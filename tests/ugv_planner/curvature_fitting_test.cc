@@ -10,14 +10,16 @@
 namespace flisp::ugv {
 namespace {
 
-std::vector<Eigen::Vector2d> sampled(const std::function<double(double)>& f, std::size_t n, double dx) {
+std::vector<Eigen::Vector2d> sampled(const std::function<double(double)>& f, std::size_t n,
+                                     double dx) {
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = 0; i < n; ++i) points.emplace_back(dx * i, f(dx * i));
   return points;
 }
 
 // Bins of 3 m up to 55 m whose edges follow left(x) and right(x) where measured(j).
-BoundaryBins synthetic_bins(const std::function<double(double)>& left, const std::function<double(double)>& right,
+BoundaryBins synthetic_bins(const std::function<double(double)>& left,
+                            const std::function<double(double)>& right,
                             const std::function<bool(std::size_t)>& measured) {
   BoundaryBins bins;
   bins.step_m = 3.0;
@@ -39,7 +41,8 @@ BoundaryBins synthetic_bins(const std::function<double(double)>& left, const std
 
 TEST_CASE("eq. (6)-(7): slope variance of a line and of a parabola", "[curvature]") {
   const CurvatureFitParams params;
-  const SlopeVariance line = slope_variance(sampled([](double x) { return 2.0 + 0.1 * x; }, 16, 3.0), params);
+  const SlopeVariance line =
+      slope_variance(sampled([](double x) { return 2.0 + 0.1 * x; }, 16, 3.0), params);
   REQUIRE(line.valid);
   CHECK(line.spacing == 2);  // round(16 / 10)
   CHECK(line.slopes == 14);
@@ -48,7 +51,8 @@ TEST_CASE("eq. (6)-(7): slope variance of a line and of a parabola", "[curvature
 
   // y = x^2 / 200 at x = 3 i: k_i = (x_i + x_{i+2}) / 200 = 0.03 (i + 1), i = 0..13,
   // whose variance is 0.03^2 (14^2 - 1) / 12.
-  const SlopeVariance parabola = slope_variance(sampled([](double x) { return x * x / 200.0; }, 16, 3.0), params);
+  const SlopeVariance parabola =
+      slope_variance(sampled([](double x) { return x * x / 200.0; }, 16, 3.0), params);
   REQUIRE(parabola.valid);
   CHECK(parabola.variance == Approx(0.0009 * 195.0 / 12.0));
   CHECK(classify_segment(line, parabola, params) == SegmentShape::curved);
@@ -71,24 +75,29 @@ TEST_CASE("eq. (8): a line for straight, a degree-2 polynomial (QR) for curved",
   CHECK(line.slope(7.0) == Approx(0.02));
   CHECK(line.rms_m == Approx(0.0).margin(1e-12));
 
-  const auto curve_points = sampled([](double x) { return 1.0 - 0.05 * x + x * x / 300.0; }, 8, 4.0);
+  const auto curve_points =
+      sampled([](double x) { return 1.0 - 0.05 * x + x * x / 300.0; }, 8, 4.0);
   const EdgeModel curve = fit_edge(curve_points, SegmentShape::curved, params, 50.0);
   REQUIRE(curve.valid);
   CHECK(curve.degree == 2);
   CHECK(curve.value_m(55.0) == Approx(1.0 - 0.05 * 55.0 + 55.0 * 55.0 / 300.0));
   CHECK(curve.slope(20.0) == Approx(-0.05 + 40.0 / 300.0));
 
-  CHECK_FALSE(fit_edge(sampled([](double x) { return x; }, 4, 3.0), SegmentShape::straight, params, 50.0).valid);
+  CHECK_FALSE(
+      fit_edge(sampled([](double x) { return x; }, 4, 3.0), SegmentShape::straight, params, 50.0)
+          .valid);
   // All points at one x: rank deficient, not a model.
   std::vector<Eigen::Vector2d> stacked(6, Eigen::Vector2d(10.0, 1.0));
   CHECK_FALSE(fit_edge(stacked, SegmentShape::straight, params, 50.0).valid);
 }
 
-TEST_CASE("the fit bridges the near field and holes, to the horizon, both edges alike", "[curvature]") {
+TEST_CASE("the fit bridges the near field and holes, to the horizon, both edges alike",
+          "[curvature]") {
   const CurvatureFitParams params;
   // Measured from bin 4 (x > 12 m) only, with holes at bins 7, 8 and 11.
-  const BoundaryBins bins = synthetic_bins([](double) { return 6.5; }, [](double) { return -6.5; },
-                                           [](std::size_t j) { return j >= 4 && j != 7 && j != 8 && j != 11; });
+  const BoundaryBins bins =
+      synthetic_bins([](double) { return 6.5; }, [](double) { return -6.5; },
+                     [](std::size_t j) { return j >= 4 && j != 7 && j != 8 && j != 11; });
   const FittedBoundaries fit = fit_boundaries(bins, 13.0, params);
   REQUIRE(fit.valid);
   CHECK(fit.warning.empty());
@@ -127,7 +136,9 @@ TEST_CASE("an edge without points is inferred from the other one", "[curvature]"
   const FittedBoundaries fit = fit_boundaries(bins, 13.0, params);
   REQUIRE(fit.valid);
   CHECK(fit.right_from_opposite);
-  CHECK_THAT(fit.warning, Catch::StartsWith("right boundary inferred from the left one and the tunnel diameter 13 m"));
+  CHECK_THAT(
+      fit.warning,
+      Catch::StartsWith("right boundary inferred from the left one and the tunnel diameter 13 m"));
   // Shifted by the diameter across the slope: 13 sqrt(1 + 0.1^2) in y.
   for (std::size_t j = 0; j < fit.right.size(); ++j) {
     CHECK(fit.right[j].y() == Approx(fit.left[j].y() - 13.0 * std::sqrt(1.01)));
@@ -145,11 +156,13 @@ TEST_CASE("no boundaries, and boundaries that do not fit the diameter", "[curvat
   const FittedBoundaries none = fit_boundaries(empty, 13.0, params);
   CHECK_FALSE(none.valid);
   CHECK(none.reason ==
-        "no tunnel boundaries ahead: the left edge has 0 continuous boundary points, the right 0 (need 5 in the "
+        "no tunnel boundaries ahead: the left edge has 0 continuous boundary points, the right 0 "
+        "(need 5 in the "
         "band z in [4.3, 6.3] m)");
 
-  const BoundaryBins narrow = synthetic_bins([](double) { return 3.0; }, [](double) { return -3.0; },
-                                             [](std::size_t j) { return j >= 4; });
+  const BoundaryBins narrow =
+      synthetic_bins([](double) { return 3.0; }, [](double) { return -3.0; },
+                     [](std::size_t j) { return j >= 4; });
   const FittedBoundaries fit = fit_boundaries(narrow, 13.0, params);
   REQUIRE(fit.valid);
   CHECK(fit.warning == "the boundaries are 6 m apart on average, the tunnel diameter is 13 m");

@@ -37,15 +37,17 @@ TEST_CASE("eq. (3): both branches, continuous at c2", "[binning]") {
   CHECK(dynamic_step_m(0.3, p) == Approx(3.0 * (1.0 - 0.3 / 0.75) + 3.0 * 0.027));
   CHECK(dynamic_step_m(1.0, p) == Approx(1.265625 - 0.7 * 0.25));
   // Finer bins when the LiDAR is turned: decreasing over the range that matters.
-  for (double yaw = 0.0; yaw < 0.5; yaw += 0.05) CHECK(dynamic_step_m(yaw + 0.05, p) < dynamic_step_m(yaw, p));
+  for (double yaw = 0.0; yaw < 0.5; yaw += 0.05)
+    CHECK(dynamic_step_m(yaw + 0.05, p) < dynamic_step_m(yaw, p));
 }
 
-TEST_CASE("eq. (4)-(5) on a straight tunnel: the walls at +-R from where they are in view", "[binning]") {
+TEST_CASE("eq. (4)-(5) on a straight tunnel: the walls at +-R from where they are in view",
+          "[binning]") {
   const test::TunnelScan scan = test::make_tunnel_scan(test::TunnelScanSpec{});
   const BinningParams params;
   // The axis is 5.3 m above a LiDAR 1.2 m over the invert of a 6.5 m tunnel.
-  const BoundaryBins bins = bin_boundaries(scan.view(), Eigen::Quaterniond::Identity(), 3.0, 4.3, 6.3,
-                                           params, InputCheckParams{});
+  const BoundaryBins bins = bin_boundaries(scan.view(), Eigen::Quaterniond::Identity(), 3.0, 4.3,
+                                           6.3, params, InputCheckParams{});
   REQUIRE(bins.size() == 19);  // ceil(55 / 3)
   CHECK(bins.bin_centre_x_m(0) == 1.5);
   std::size_t filled = 0;
@@ -71,7 +73,8 @@ TEST_CASE("eq. (4)-(5) on a straight tunnel: the walls at +-R from where they ar
   CHECK(filled == 15);
 }
 
-TEST_CASE("assign_walls: anchors from the cross-section; one-wall bins keep one side", "[binning]") {
+TEST_CASE("assign_walls: anchors from the cross-section; one-wall bins keep one side",
+          "[binning]") {
   BoundaryBins bins;
   bins.step_m = 3.0;
   bins.left.resize(6);
@@ -144,12 +147,14 @@ TEST_CASE("occlusion in a bend stops the hidden wall", "[binning]") {
     spec.curve_radius_m = 150.0;
     spec.curve_left = left;
     const test::TunnelScan scan = test::make_tunnel_scan(spec);
-    const AttitudeEstimate a = estimate_attitude(scan.view(), scan.specific_force_mps2(), AttitudeParams{});
+    const AttitudeEstimate a =
+        estimate_attitude(scan.view(), scan.specific_force_mps2(), AttitudeParams{});
     REQUIRE(a.cross_section.valid);
     const BinningParams params;
-    BoundaryBins bins = bin_boundaries(scan.view(), a.aligned_from_lidar, dynamic_step_m(a.yaw.yaw_rad, params),
-                                       a.cross_section.centre_z_m - 1.0, a.cross_section.centre_z_m + 1.0,
-                                       params, InputCheckParams{});
+    BoundaryBins bins =
+        bin_boundaries(scan.view(), a.aligned_from_lidar, dynamic_step_m(a.yaw.yaw_rad, params),
+                       a.cross_section.centre_z_m - 1.0, a.cross_section.centre_z_m + 1.0, params,
+                       InputCheckParams{});
     assign_walls(bins, a.cross_section.centre_y_m, a.cross_section.radius_m);
     apply_edge_continuity(bins, params.edge_max_jump_m);
     // The inner wall disappears behind itself past its tangent point (about

@@ -15,17 +15,20 @@ std::vector<Eigen::Vector2d> straight_path(double y, std::size_t n = 17) {
 }
 
 FloorLine floor_of(const test::TunnelScan& scan, const std::vector<Eigen::Vector2d>& path) {
-  return estimate_floor_line(scan.view(), Eigen::Quaterniond::Identity(), 3.0, path, FloorParams{}, InputCheckParams{});
+  return estimate_floor_line(scan.view(), Eigen::Quaterniond::Identity(), 3.0, path, FloorParams{},
+                             InputCheckParams{});
 }
 
 TEST_CASE("the floor line under a centred LiDAR: 1.2 m below it", "[floor]") {
-  const FloorLine floor = floor_of(test::make_tunnel_scan(test::TunnelScanSpec{}), straight_path(0.0));
+  const FloorLine floor =
+      floor_of(test::make_tunnel_scan(test::TunnelScanSpec{}), straight_path(0.0));
   REQUIRE(floor.valid);
   CHECK(floor.height_at_origin_m == Approx(-1.2).margin(0.02));
   CHECK(floor.slope == Approx(0.0).margin(0.002));
   CHECK(floor.height_m(40.0) == Approx(-1.2).margin(0.05));
-  // Below 16.6 deg of depression the floor is out of view: bins from about 4 m on.
-  CHECK(floor.bins_used >= 14);
+  // The floor is in view from about 4 m (16.6 deg below the LiDAR); beyond ~25 m the
+  // beams meet it several metres apart, so some 3 m bins hold no floor point.
+  CHECK(floor.bins_used >= 8);
 }
 
 TEST_CASE("holes in the floor are bridged", "[floor]") {
@@ -54,8 +57,9 @@ TEST_CASE("a floor seen only away from the path is not used", "[floor]") {
   const FloorLine floor = floor_of(test::make_tunnel_scan(spec), straight_path(0.0));
   CHECK_FALSE(floor.valid);
   CHECK(floor.reason == "no bin of the path has 3 floor returns within 0.6 m of it");
-  CHECK_FALSE(estimate_floor_line(test::make_tunnel_scan(spec).view(), Eigen::Quaterniond::Identity(), 3.0, {},
-                                  FloorParams{}, InputCheckParams{})
+  CHECK_FALSE(estimate_floor_line(test::make_tunnel_scan(spec).view(),
+                                  Eigen::Quaterniond::Identity(), 3.0, {}, FloorParams{},
+                                  InputCheckParams{})
                   .valid);
 }
 

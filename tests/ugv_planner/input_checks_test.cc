@@ -28,7 +28,8 @@ TEST_CASE("a tunnel scan passes; its summary is sampled", "[input_checks]") {
   const CloudSummary summary = summarize_cloud(scan.view(), params);
   CHECK_FALSE(summary.exact);
   CHECK(summary.points == 65536);
-  CHECK(static_cast<double>(summary.in_range) == Approx(static_cast<double>(scan.returns())).epsilon(0.02));
+  CHECK(static_cast<double>(summary.in_range) ==
+        Approx(static_cast<double>(scan.returns())).epsilon(0.02));
   CHECK(summary.median_range_m > 3.0);
   CHECK(summary.median_range_m < 30.0);
   CHECK(check_cloud(scan.view(), summary, params).empty());
@@ -36,7 +37,9 @@ TEST_CASE("a tunnel scan passes; its summary is sampled", "[input_checks]") {
 
 TEST_CASE("bad clouds are named", "[input_checks]") {
   const InputCheckParams params;
-  auto check = [&params](const CloudView& view) { return check_cloud(view, summarize_cloud(view, params), params); };
+  auto check = [&params](const CloudView& view) {
+    return check_cloud(view, summarize_cloud(view, params), params);
+  };
 
   SECTION("empty") { CHECK(check(CloudView{}) == "the cloud is empty (0 x 0 points)"); }
   SECTION("all NaN") {
@@ -63,7 +66,8 @@ TEST_CASE("bad clouds are named", "[input_checks]") {
     CHECK(summary.exact);
     CHECK(summary.nan_points >= 65536 - 400);
     CHECK_THAT(check_cloud(scan.view(), summary, params),
-               Catch::Matches("only [0-9]+ of 65536 points have a range in \\[0.3, 200\\] m; the planner needs at least 500"));
+               Catch::Matches("only [0-9]+ of 65536 points have a range in \\[0.3, 200\\] m; the "
+                              "planner needs at least 500"));
   }
   SECTION("a null pointer") {
     CloudView view;
@@ -75,7 +79,8 @@ TEST_CASE("bad clouds are named", "[input_checks]") {
 
 TEST_CASE("infinite points in a good scan are counted exactly", "[input_checks]") {
   test::TunnelScan scan = test::make_tunnel_scan(test::TunnelScanSpec{});
-  for (std::size_t i = 0; i < 64; ++i) scan.xyzi[4 * (i * 1024 + 8 * i)] = kInf;  // on the sample grid
+  for (std::size_t i = 0; i < 64; ++i)
+    scan.xyzi[4 * (i * 1024 + 8 * i)] = kInf;  // on the sample grid
   const CloudSummary summary = summarize_cloud(scan.view(), InputCheckParams{});
   CHECK(summary.exact);
   CHECK(summary.inf_points == 64);
@@ -88,10 +93,14 @@ TEST_CASE("bad specific forces are named", "[input_checks]") {
   CHECK(check_specific_force({0.5, -0.8, 9.7}, params).empty());
   CHECK_THAT(check_specific_force({0.0, 0.0, 0.0}, params), Catch::Contains("a zero vector"));
   CHECK_THAT(check_specific_force({0.0, 0.0, 1.0}, params), Catch::Contains("is it in g?"));
-  CHECK_THAT(check_specific_force({0.0, 0.0, 98.1}, params), Catch::Contains("magnitude 98.1 m/s^2, outside [4.9, 14.7]"));
-  CHECK_THAT(check_specific_force({9.81, 0.0, 0.0}, params), Catch::Contains("1.5708 rad from level (limit 0.6 rad)"));
-  CHECK_THAT(check_specific_force({0.0, 0.0, -9.81}, params), Catch::Contains("3.14159 rad from level"));
-  CHECK_THAT(check_specific_force({std::nan(""), 0.0, 9.81}, params), Catch::Contains("is not finite"));
+  CHECK_THAT(check_specific_force({0.0, 0.0, 98.1}, params),
+             Catch::Contains("magnitude 98.1 m/s^2, outside [4.9, 14.7]"));
+  CHECK_THAT(check_specific_force({9.81, 0.0, 0.0}, params),
+             Catch::Contains("1.5708 rad from level (limit 0.6 rad)"));
+  CHECK_THAT(check_specific_force({0.0, 0.0, -9.81}, params),
+             Catch::Contains("3.14159 rad from level"));
+  CHECK_THAT(check_specific_force({std::nan(""), 0.0, 9.81}, params),
+             Catch::Contains("is not finite"));
   CHECK_THAT(check_specific_force({0.0, 0.0, std::numeric_limits<double>::infinity()}, params),
              Catch::Contains("is not finite"));
 }

@@ -18,7 +18,8 @@ class Scene {
  public:
   explicit Scene(const TunnelScanSpec& spec) : spec_(spec) {
     for (const auto& person : spec.people) {
-      const double base = floor_height_m(spec, lateral_offset_from_axis_m(spec, {person.x_m, person.y_m, 0.0}));
+      const double base =
+          floor_height_m(spec, lateral_offset_from_axis_m(spec, {person.x_m, person.y_m, 0.0}));
       bases_.push_back(base);
     }
   }
@@ -34,7 +35,7 @@ class Scene {
       const double radial = std::hypot(p.x() - person.x_m, p.y() - person.y_m) - person.radius_m;
       const double vertical = std::max(bases_[i] - p.z(), p.z() - (bases_[i] + person.height_m));
       const double outside = radial > 0.0 && vertical > 0.0 ? std::hypot(radial, vertical)
-                                                           : std::max(radial, vertical);
+                                                            : std::max(radial, vertical);
       d = std::min(d, outside);
     }
     return d;
@@ -121,7 +122,8 @@ TunnelScan make_tunnel_scan(const TunnelScanSpec& spec) {
   const double fov = spec.vertical_fov_deg * M_PI / 180.0;
   for (std::size_t r = 0; r < spec.rows; ++r) {
     const double elevation =
-        0.5 * fov - (spec.rows > 1 ? fov * static_cast<double>(r) / static_cast<double>(spec.rows - 1) : 0.0);
+        0.5 * fov -
+        (spec.rows > 1 ? fov * static_cast<double>(r) / static_cast<double>(spec.rows - 1) : 0.0);
     for (std::size_t c = 0; c < spec.cols; ++c) {
       const double azimuth =
           M_PI - 2.0 * M_PI * (static_cast<double>(c) + 0.5) / static_cast<double>(spec.cols);

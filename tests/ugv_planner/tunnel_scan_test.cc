@@ -48,8 +48,9 @@ TEST_CASE("a curved scan lies on the bent tube", "[tunnel_scan]") {
     double worst = 0.0;
     std::size_t beyond_start = 0;
     for_each_return(scan, [&](const Eigen::Vector3d& world, const Eigen::Vector3d&) {
-      worst = std::max(worst, std::abs(std::hypot(lateral_offset_from_axis_m(spec, world), world.z()) -
-                                       spec.radius_m));
+      worst = std::max(
+          worst,
+          std::abs(std::hypot(lateral_offset_from_axis_m(spec, world), world.z()) - spec.radius_m));
       if (world.x() > 30.0) ++beyond_start;
     });
     CHECK(worst < 1e-3);
@@ -87,7 +88,8 @@ TEST_CASE("the LiDAR pose: offset, rolled, yawed; the specific force matches it"
   CHECK(worst < 1e-3);
 }
 
-TEST_CASE("artefacts: flat floor, floor holes, people, blind spot, noise, dropouts", "[tunnel_scan]") {
+TEST_CASE("artefacts: flat floor, floor holes, people, blind spot, noise, dropouts",
+          "[tunnel_scan]") {
   SECTION("a flat floor cuts the invert") {
     TunnelScanSpec spec;
     spec.flat_floor_height_m = 1.5;
@@ -104,7 +106,8 @@ TEST_CASE("artefacts: flat floor, floor holes, people, blind spot, noise, dropou
     const TunnelScan scan = make_tunnel_scan(spec);
     std::size_t in_hole = 0;
     for_each_return(scan, [&](const Eigen::Vector3d& world, const Eigen::Vector3d&) {
-      if (world.x() > 5.01 && world.x() < 14.99 && std::abs(world.y()) < 1.99 && world.z() < -5.0) ++in_hole;
+      if (world.x() > 5.01 && world.x() < 14.99 && std::abs(world.y()) < 1.99 && world.z() < -5.0)
+        ++in_hole;
     });
     CHECK(in_hole == 0);
     CHECK(scan.returns() < make_tunnel_scan(TunnelScanSpec{}).returns());

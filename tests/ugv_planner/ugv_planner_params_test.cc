@@ -19,7 +19,8 @@ TEST_CASE("an out-of-range field is named with its value and the allowed range",
 
   p = {};
   p.outliers.sigma_outlier_m = 0.05;  // below sigma_normal_m
-  CHECK_THAT(p.validate(), Catch::StartsWith("outliers.sigma_outlier_m = 0.05 is outside (0.1, 1000]"));
+  CHECK_THAT(p.validate(),
+             Catch::StartsWith("outliers.sigma_outlier_m = 0.05 is outside (0.1, 1000]"));
 
   p = {};
   p.attitude.wall_normals_used = 500;  // more than are sampled
@@ -31,7 +32,8 @@ TEST_CASE("an out-of-range field is named with its value and the allowed range",
 
   p = {};
   p.attitude.tunnel_diameter_m = 100.0;
-  CHECK_THAT(p.validate(), Catch::StartsWith("attitude.tunnel_diameter_m = 100 must be 0 (estimate) or within"));
+  CHECK_THAT(p.validate(),
+             Catch::StartsWith("attitude.tunnel_diameter_m = 100 must be 0 (estimate) or within"));
 
   p = {};
   p.input.specific_force_max_mps2 = 5.0;
@@ -55,7 +57,8 @@ TEST_CASE("eq. (3) must give a usable step over the whole yaw range", "[params]"
   UgvPlannerParams p;
   p.binning.step_mu_m_per_rad = -5.0;  // the second branch dives below step_min_m
   CHECK_THAT(p.validate(), Catch::StartsWith("binning.step_*: eq. (3) gives a step of"));
-  CHECK_THAT(p.validate(), Catch::Contains("[binning.step_min_m, binning.horizon_m] = [0.25, 55] m"));
+  CHECK_THAT(p.validate(),
+             Catch::Contains("[binning.step_min_m, binning.horizon_m] = [0.25, 55] m"));
 }
 
 TEST_CASE("fields that must agree with each other", "[params]") {
@@ -69,7 +72,8 @@ TEST_CASE("fields that must agree with each other", "[params]") {
   p = {};
   p.attitude.tunnel_diameter_min_m = 20.0;
   p.attitude.tunnel_diameter_max_m = 10.0;
-  CHECK_THAT(p.validate(), Catch::StartsWith("attitude.tunnel_diameter_max_m = 10 is outside (20, 1000]"));
+  CHECK_THAT(p.validate(),
+             Catch::StartsWith("attitude.tunnel_diameter_max_m = 10 is outside (20, 1000]"));
 }
 
 }  // namespace

@@ -1,0 +1,247 @@
+// The whole pipeline (stages 1-5 and the floor line) on synthetic scans with a
+// known answer: the path must follow the tunnel's axis on its floor.
+#include "components/ugv_planner/ugv_planner.h"
+
+#include <cmath>
+#include <limits>
+
+#include <catch2/catch.hpp>
+
+#include "components/ugv_planner/dynamic_binning.h"
+#include "tests/ugv_planner/tunnel_scan.h"
+
+namespace flisp::ugv {
+namespace {
+
+using test::make_tunnel_scan;
+using test::TunnelScan;
+using test::TunnelScanSpec;
+
+struct PathError {
+  double lateral_m = 0.0;  ///< worst horizontal distance from the tunnel axis
+  double height_m = 0.0;   ///< worst height above/below the floor under the point
+};
+
+// Against the ray caster's ground truth, over the points up to max_x_m ahead.
+PathError error_of(const TunnelScanSpec& spec, const TunnelScan& scan, const UgvPlan& plan,
+                   double max_x_m = std::numeric_limits<double>::infinity()) {
+  PathError error;
+  for (const Eigen::Vector3d& p : plan.path_m) {
+    if (p.x() > max_x_m) continue;
+    const Eigen::Vector3d world = scan.world_from_lidar * p;
+    const double lateral = test::lateral_offset_from_axis_m(spec, world);
+    error.lateral_m = std::max(error.lateral_m, std::abs(lateral));
+    error.height_m =
+        std::max(error.height_m, std::abs(world.z() - test::floor_height_m(spec, lateral)));
+  }
+  return error;
+}
+
+UgvPlan plan_on(const TunnelScan& scan, const UgvPlannerParams& params = UgvPlannerParams{}) {
+  return plan(scan.view(), scan.specific_force_mps2(), params);
+}
+
+TEST_CASE("a centred LiDAR in a straight tunnel", "[planner]") {
+  const TunnelScanSpec spec;
+  const TunnelScan scan = make_tunnel_scan(spec);
+  const UgvPlan p = plan_on(scan);
+  REQUIRE(p.status == PlanStatus::ok);
+  CHECK_THAT(p.reason, Catch::StartsWith("straight tunnel of diameter 13"));
+  CHECK(p.shape == SegmentShape::straight);
+  CHECK(p.yaw_rad == Approx(0.0).margin(0.003));
+  CHECK(p.tunnel_diameter_m == Approx(13.0).margin(0.05));
+  CHECK(p.tunnel_diameter_estimated);
+  CHECK(p.step_m == Approx(3.0).margin(0.01));
+  REQUIRE(p.path_m.size() == 17);
+  CHECK(p.path_m.front().x() < 1.0);
+  CHECK(p.path_m.back().x() == Approx(49.5).margin(1.0));
+  for (const auto& point : p.path_m) CHECK(point.y() == Approx(0.0).margin(0.02));
+  const PathError e = error_of(spec, scan, p);
+  CHECK(e.lateral_m < 0.02);
+  CHECK(e.height_m < 0.03);
+  for (const char* stage : {"input", "attitude", "binning", "curvature_fit", "centreline",
+                            "outliers", "floor", "total"}) {
+    INFO(stage);
+    CHECK(stage_duration_ms(p.timings, stage) >= 0.0);
+  }
+  CHECK(p.timings.back().stage == "total");
+}
+
+TEST_CASE("offset on the curved floor and rolled with it", "[planner]") {
+  for (const double offset : {-2.0, 1.0, 2.5}) {
+    TunnelScanSpec spec;
+    spec.lateral_offset_m = offset;
+    spec.roll_rad = std::asin(offset / spec.radius_m);
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO("offset " << offset << ": " << p.reason);
+    REQUIRE(p.status == PlanStatus::ok);
+    CHECK(p.roll_rad == Approx(spec.roll_rad).margin(1e-6));
+    const PathError e = error_of(spec, scan, p);
+    CHECK(e.lateral_m < 0.1);
+    CHECK(e.height_m < 0.05);
+  }
+}
+
+TEST_CASE("a LiDAR yawed in a straight tunnel: yaw recovered, path along the tunnel", "[planner]") {
+  for (const double yaw : {-0.35, -0.1, 0.2}) {
+    TunnelScanSpec spec;
+    spec.yaw_rad = yaw;
+    spec.pitch_rad = 0.02;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO("yaw " << yaw << ": " << p.reason);
+    REQUIRE(p.status == PlanStatus::ok);
+    CHECK(p.yaw_rad == Approx(yaw).margin(0.003));
+    CHECK(p.pitch_rad == Approx(0.02).margin(1e-6));
+    CHECK(p.step_m == Approx(dynamic_step_m(p.yaw_rad, BinningParams{})));
+    CHECK(p.step_m < 3.0);  // finer bins when turned
+    const PathError e = error_of(spec, scan, p);
+    CHECK(e.lateral_m < 0.1);
+    CHECK(e.height_m < 0.05);
+  }
+}
+
+TEST_CASE("left and right bends: curved, the inner wall occluded, the centreline followed",
+          "[planner]") {
+  for (const bool left : {true, false}) {
+    TunnelScanSpec spec;
+    spec.curve_radius_m = 150.0;
+    spec.curve_left = left;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO((left ? "left: " : "right: ") << p.reason);
+    REQUIRE(p.status == PlanStatus::ok);
+    CHECK(p.shape == SegmentShape::curved);
+    const PathError e = error_of(spec, scan, p);
+    CHECK(e.lateral_m < 0.15);
+    CHECK(e.height_m < 0.05);
+    // The path bends the right way: y = +-(rho - sqrt(rho^2 - x^2)), about 8 m at 49 m.
+    const double x = p.path_m.back().x();
+    const double bend = 150.0 - std::sqrt(150.0 * 150.0 - x * x);
+    CHECK(x > 45.0);
+    CHECK(p.path_m.back().y() == Approx(left ? bend : -bend).margin(0.3));
+  }
+}
+
+TEST_CASE("a bend starting 15 m ahead, tighter (100 m)", "[planner]") {
+  TunnelScanSpec spec;
+  spec.curve_radius_m = 100.0;
+  spec.curve_start_x_m = 15.0;
+  spec.curve_left = false;
+  const TunnelScan scan = make_tunnel_scan(spec);
+  const UgvPlan p = plan_on(scan);
+  REQUIRE(p.status == PlanStatus::ok);
+  CHECK(p.shape == SegmentShape::curved);
+  // One quadratic per wall across the straight-to-arc junction: close near the
+  // vehicle, within a metre at 50 m (the outer wall stops at the 1 m jump rule).
+  CHECK(error_of(spec, scan, p, 30.0).lateral_m < 0.35);
+  CHECK(error_of(spec, scan, p).lateral_m < 0.8);
+}
+
+TEST_CASE("holes in the floor, noise and dropouts, a blind spot, a flat floor", "[planner]") {
+  SECTION("water on the floor returns nothing") {
+    TunnelScanSpec spec;
+    spec.holes.push_back({4.0, 20.0, -3.0, 3.0});
+    spec.holes.push_back({28.0, 40.0, -1.0, 4.0});
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    REQUIRE(p.status == PlanStatus::ok);
+    const PathError e = error_of(spec, scan, p);
+    CHECK(e.lateral_m < 0.02);
+    CHECK(e.height_m < 0.05);
+    CHECK(p.path_m.size() == 17);
+  }
+  SECTION("2 cm range noise and 10 % dropouts, seeded") {
+    for (const std::uint32_t seed : {1u, 2u}) {
+      TunnelScanSpec spec;
+      spec.range_noise_m = 0.02;
+      spec.dropout_probability = 0.1;
+      spec.yaw_rad = 0.1;
+      spec.seed = seed;
+      const TunnelScan scan = make_tunnel_scan(spec);
+      const UgvPlan p = plan_on(scan);
+      INFO("seed " << seed << ": " << p.reason);
+      REQUIRE(p.status == PlanStatus::ok);
+      CHECK(p.yaw_rad == Approx(0.1).margin(0.01));
+      const PathError e = error_of(spec, scan, p);
+      CHECK(e.lateral_m < 0.1);
+      CHECK(e.height_m < 0.1);
+    }
+  }
+  SECTION("a 5 m near-field blind spot") {
+    TunnelScanSpec spec;
+    spec.blind_range_m = 5.0;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    REQUIRE(p.status == PlanStatus::ok);
+    CHECK(error_of(spec, scan, p).lateral_m < 0.02);
+    CHECK(p.path_m.front().x() < 1.0);  // bridged back to the vehicle
+  }
+  SECTION("a flat floor 1.5 m above the invert") {
+    TunnelScanSpec spec;
+    spec.flat_floor_height_m = 1.5;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    REQUIRE(p.status == PlanStatus::ok);
+    const PathError e = error_of(spec, scan, p);
+    CHECK(e.lateral_m < 0.02);
+    CHECK(e.height_m < 0.03);
+  }
+}
+
+TEST_CASE("people ahead do not move the centreline (avoidance is stage 8, not built)",
+          "[planner]") {
+  TunnelScanSpec spec;
+  const UgvPlan clear = plan_on(make_tunnel_scan(spec));
+  spec.people.push_back({8.0, 0.5});
+  spec.people.push_back({15.0, -2.0});
+  spec.people.push_back({22.0, 1.0});
+  const UgvPlan with_people = plan_on(make_tunnel_scan(spec));
+  REQUIRE(with_people.status == PlanStatus::ok);
+  REQUIRE(with_people.path_m.size() == clear.path_m.size());
+  for (std::size_t i = 0; i < clear.path_m.size(); ++i) {
+    CHECK((with_people.path_m[i] - clear.path_m[i]).norm() < 0.02);
+  }
+}
+
+TEST_CASE("an unorganized cloud plans the same path", "[planner]") {
+  TunnelScanSpec spec;
+  spec.yaw_rad = -0.15;
+  spec.range_noise_m = 0.01;
+  const TunnelScan scan = make_tunnel_scan(spec);
+  const UgvPlan organized = plan_on(scan);
+  const UgvPlan flat = plan_on(test::unorganized(scan, 9));
+  REQUIRE(flat.status == PlanStatus::ok);
+  CHECK(flat.yaw_rad == Approx(organized.yaw_rad).margin(0.01));
+  CHECK(error_of(spec, scan, flat).lateral_m < 0.1);
+}
+
+TEST_CASE("degraded: a plan, with the fallback named", "[planner]") {
+  SECTION("a configured diameter that the walls contradict") {
+    UgvPlannerParams params;
+    params.attitude.tunnel_diameter_m = 10.0;
+    const TunnelScan scan = make_tunnel_scan(TunnelScanSpec{});
+    const UgvPlan p = plan_on(scan, params);
+    REQUIRE(p.status == PlanStatus::degraded);
+    CHECK_THAT(p.reason, Catch::Contains("the configured tunnel_diameter_m is 10 m"));
+    CHECK_FALSE(p.path_m.empty());
+  }
+  SECTION("one wall never in the band: inferred from the other") {
+    const TunnelScanSpec spec;
+    TunnelScan scan = make_tunnel_scan(spec);
+    for (std::size_t i = 0; i < scan.rows * scan.cols; ++i) {
+      float* point = &scan.xyzi[4 * i];
+      if (point[0] > 5.0f && point[1] < -3.0f && point[2] > 2.0f)
+        point[0] = point[1] = point[2] = std::nanf("");
+    }
+    const UgvPlan p = plan_on(scan);
+    REQUIRE(p.status == PlanStatus::degraded);
+    CHECK_THAT(p.reason, Catch::Contains(
+                             "right boundary inferred from the left one and the tunnel diameter"));
+    CHECK(error_of(spec, scan, p).lateral_m < 0.05);
+  }
+}
+
+}  // namespace
+}  // namespace flisp::ugv
