@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/Guid.h>
 
+#include <atomic>
 #include <map>
 #include <mutex>
 #include <set>
@@ -52,6 +53,7 @@ class MatchSet {
     } else if (change < 0) {
       matched_.erase(guid);
     }
+    count_ = matched_.size();
   }
   std::vector<RemoteEndpoint> endpoints() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -61,15 +63,13 @@ class MatchSet {
     }
     return result;
   }
-  bool empty() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return matched_.empty();
-  }
+  std::size_t count() const { return count_.load(std::memory_order_relaxed); }
 
  private:
   rtps::GUID_t own_guid_;
   mutable std::mutex mutex_;
   std::set<rtps::GUID_t> matched_;
+  std::atomic<std::size_t> count_{0};  // matched_.size(), read without the lock
 };
 
 class WriterListener : public dds::DataWriterListener {
@@ -271,7 +271,7 @@ class Writer : public DdsWriter {
     writer_->write(&sample);
   }
   std::vector<RemoteEndpoint> matched_readers() const override { return matches_.endpoints(); }
-  bool has_matched_readers() const override { return !matches_.empty(); }
+  std::size_t matched_reader_count() const override { return matches_.count(); }
 
  private:
   DdsDomain::Impl& domain_;

@@ -51,7 +51,9 @@ class DdsWriter {
   virtual void write_serialized(const std::vector<uint8_t>& bytes) = 0;
   /// Matched readers in other participants (processes).
   virtual std::vector<RemoteEndpoint> matched_readers() const = 0;
-  virtual bool has_matched_readers() const = 0;
+  /// Number of matched readers in other participants; cheap (publish path).
+  virtual std::size_t matched_reader_count() const = 0;
+  bool has_matched_readers() const { return matched_reader_count() > 0; }
 };
 
 class DdsReader {

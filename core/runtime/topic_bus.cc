@@ -55,12 +55,11 @@ void TopicPublisher::publish(const ErasedMessage& message) {
   published_.fetch_add(1, std::memory_order_relaxed);
   channel_->deliver_locally(message);
   std::lock_guard<std::mutex> lock(channel_->dds_mutex);
-  if (channel_->writer && channel_->writer->has_matched_readers()) {
-    channel_->writer->write(message.get());
-    if (channel_->counted) {
-      channel_->samples_sent->fetch_add(channel_->writer->matched_readers().size());
-    }
-  }
+  if (channel_->writer == nullptr) return;
+  const std::size_t readers = channel_->writer->matched_reader_count();
+  if (readers == 0) return;  // nobody in another process: no serialisation
+  channel_->writer->write(message.get());
+  if (channel_->counted) channel_->samples_sent->fetch_add(readers);
 }
 
 PortRoute TopicPublisher::route(bool shared_memory) const {

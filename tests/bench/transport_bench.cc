@@ -1019,33 +1019,6 @@ std::vector<std::string> deserialisation_findings(uint64_t repetitions) {
   return lines;
 }
 
-// What TopicPublisher::publish pays per sample for lock-step accounting:
-// DdsWriter::matched_readers() builds a vector of RemoteEndpoint with printed GUIDs.
-std::string matched_readers_finding(uint32_t domain_id, const core::TransportSpec& transport,
-                                    const core::QoS& qos) {
-  core::runtime::DdsDomain probe(domain_id, transport, "bench_transport/probe",
-                                 core::runtime::participant_user_data("localhost", "probe", getpid()));
-  auto writer = probe.create_writer(kCloudTopic, core::type_info<msg::PointCloud>(), qos);
-  const auto deadline = Clock::now() + std::chrono::seconds(10);
-  while (!writer->has_matched_readers() && Clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (!writer->has_matched_readers()) return "matched_readers(): probe writer did not match; not measured";
-  constexpr int kCalls = 20000;
-  std::size_t matched = 0;
-  TimeNs t0 = steady_ns();
-  for (int i = 0; i < kCalls; ++i) matched += writer->matched_readers().size();
-  const double full_ns = static_cast<double>(steady_ns() - t0) / kCalls;
-  t0 = steady_ns();
-  for (int i = 0; i < kCalls; ++i) matched += writer->has_matched_readers() ? 1 : 0;
-  const double has_ns = static_cast<double>(steady_ns() - t0) / kCalls;
-  return "TopicPublisher::publish calls has_matched_readers() (" + format("%.2f", has_ns / 1e3) +
-         " µs) and, for lock-step accounting, matched_readers() (" + format("%.2f", full_ns / 1e3) +
-         " µs with 1 matched reader: a vector of RemoteEndpoint with ostringstream-printed GUIDs) "
-         "on every sample sent to another process, under the channel's dds_mutex (" +
-         std::to_string(matched / (2 * kCalls)) + " matched reader)";
-}
-
 // ---------------------------------------------------------------------------
 // Report.
 
@@ -1336,7 +1309,6 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
 
   // 2 and 3. Two processes: the framework and raw Fast DDS with the
   // framework's settings, both children running, steps interleaved.
-  std::string matched_readers_line;
   {
     ChildSink framework_child(child_argv("sink"), "framework sink child");
     ChildSink raw_child(child_argv("raw-sink"), "raw DDS sink child");
@@ -1357,7 +1329,6 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     cases[1].sink = &raw_child;
     out << "\nbetween two processes (framework and raw Fast DDS, steps interleaved)\n";
     run_group(cases, plan, report, out);
-    matched_readers_line = matched_readers_finding(options.domain_id, deployment.transport, qos);
     process.stop();
     if (framework_child.quit() != 0) {
       throw std::runtime_error("bench: the framework sink child failed");
@@ -1428,7 +1399,6 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   for (const std::string& line : deserialisation_findings(options.quick ? 30 : 300)) {
     report.findings.push_back(line);
   }
-  report.findings.push_back(matched_readers_line);
   add_targets(report);
   info.load_end = read_first_line("/proc/loadavg");
 
