@@ -43,7 +43,8 @@ foreach(idl ${IDL_FILES})
   flisp_inline_idl(${idl} full_text)
 
   # Canonical form for hashing: no comments, single spaces.
-  string(REGEX REPLACE "//[^\n]*" "" canon "${full_text}")
+  string(REGEX REPLACE "/\\*([^*]|\\*+[^*/])*\\*+/" "" canon "${full_text}")
+  string(REGEX REPLACE "//[^\n]*" "" canon "${canon}")
   string(REGEX REPLACE "[ \t\r\n]+" " " canon "${canon}")
   string(SHA256 digest "${canon}")
   string(SUBSTRING ${digest} 0 16 hash)
@@ -53,12 +54,14 @@ foreach(idl ${IDL_FILES})
   if(NOT own_text MATCHES "module[ \t\n]+flisp[ \t\n]*{[ \t\n]*module[ \t\n]+msg[ \t\n]*{")
     message(FATAL_ERROR "${idl}: types must be declared in 'module flisp { module msg { ... }; };'")
   endif()
-  string(REGEX MATCHALL "struct[ \t\n]+[A-Za-z_][A-Za-z0-9_]*" structs "${own_text}")
+  # Definitions only ("struct X {" or "struct X : Base {"), not forward declarations.
+  string(REGEX REPLACE "/\\*([^*]|\\*+[^*/])*\\*+/" "" own_text "${own_text}")
+  string(REGEX MATCHALL "struct[ \t\n]+[A-Za-z_][A-Za-z0-9_]*[ \t\n]*[{:]" structs "${own_text}")
 
   string(APPEND includes_cc "#include \"flisp/msg/${base}PubSubTypes.h\"\n")
   string(APPEND texts_cc "const char* const kIdl_${base} = R\"flisp_idl(${full_text})flisp_idl\";\n")
   foreach(s ${structs})
-    string(REGEX REPLACE "struct[ \t\n]+" "" sname "${s}")
+    string(REGEX REPLACE "struct[ \t\n]+([A-Za-z_][A-Za-z0-9_]*).*" "\\1" sname "${s}")
     string(APPEND entries_cc
       "      make_type_info<flisp::msg::${sname}, flisp::msg::${sname}PubSubType>(\n"
       "          \"flisp::msg::${sname}\", \"${hash}\", kIdl_${base}),\n")

@@ -51,8 +51,15 @@ TEST_CASE("two processes exchange 1 MiB clouds over shared memory and stop clean
   REQUIRE(consumer.wait_for_output(R"(clouds: [1-9]\d* in the last period, .* 64x1024 with 65536 valid points; .*sequence gaps 0)", 30s));
 
   SECTION("topic tools see the topic, its route and its data") {
-    const std::string list = run_tool({"topic", "list", "--deployment", file});
-    CHECK_THAT(list, Catch::Contains("lidar/points"));
+    // `list` answers after a fixed discovery wait; on a loaded machine that may
+    // be too short the first time, so ask until it sees the topic.
+    std::string list;
+    REQUIRE(flisp::test::wait_until(
+        [&] {
+          list = run_tool({"topic", "list", "--deployment", file});
+          return list.find("lidar/points") != std::string::npos;
+        },
+        30s));
     CHECK_THAT(list, Catch::Contains("flisp::msg::PointCloud#"));
     // Health is published once a second: wait until it reports the route.
     REQUIRE(flisp::test::wait_until(
