@@ -12,5 +12,7 @@ flisp_library(flisp_ugv_planner
     centreline.cc
     bayesian_outliers.cc
     floor_height.cc
+    floor_projection.cc
+    obstacle_detection.cc
     ugv_planner.cc
   LIBS Eigen3::Eigen)
