@@ -3,9 +3,10 @@
 //
 // Built so far: stages 1-5 of docs/ugv_planner.md (attitude, dynamic binning,
 // curvature classification and fit, centreline, Bayesian outlier correction),
-// with the path's height from a simple floor line. Floor projection, obstacle
-// detection, firefly avoidance, pose correction, pruning and the step-loss stop
-// (stages 6-10) are not built yet.
+// with the path's height from a simple floor line. Floor projection and obstacle
+// detection (stages 6-7) exist as functions (floor_projection.h,
+// obstacle_detection.h) not yet called here; firefly avoidance, pose
+// correction, pruning and the step-loss stop (stages 8-10) are not built yet.
 #pragma once
 
 #include <cstddef>
