@@ -64,6 +64,15 @@ uint32_t parse_domain(const std::string& text) {
   return static_cast<uint32_t>(value);
 }
 
+uint64_t parse_count(const std::string& flag, const std::string& text) {
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || *end != '\0') {
+    throw std::invalid_argument(flag + " '" + text + "' must be a whole number of messages");
+  }
+  return value;
+}
+
 double parse_seconds(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
@@ -94,7 +103,7 @@ TopicOptions parse(const Args& args) {
     } else if (arg == "--duration") {
       options.duration_s = parse_seconds(arg, value());
     } else if (arg == "--count") {
-      options.count = static_cast<uint64_t>(parse_seconds(arg, value()));
+      options.count = parse_count(arg, value());
     } else if (arg == "--json") {
       options.json = true;
     } else if (arg == "--full") {

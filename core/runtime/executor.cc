@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <time.h>
 
+#include <cassert>
 #include <chrono>
 #include <exception>
 
@@ -105,10 +106,9 @@ void Executor::loop() {
     std::function<void()> body;
     if (work.kind == Work::kInput) {
       Input& input = inputs_[work.index];
-      if (input.pending.empty()) {  // its message went to an earlier work item
-        if (queue_.empty()) idle_.notify_all();
-        continue;
-      }
+      // One work item per pending message: a drop replaces a message in
+      // place and queues no new item (post_message).
+      assert(!input.pending.empty());
       ErasedMessage message = std::move(input.pending.front());
       input.pending.pop_front();
       body = [&input, message = std::move(message)] { input.handler(message); };
