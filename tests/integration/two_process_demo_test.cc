@@ -28,14 +28,24 @@ processes:
       - {name: monitor, type: demo/cloud_monitor, params: {report_period_s: 0.5}, remap: {cloud: lidar/points}}
 )";
 
-std::string run_tool(const std::vector<std::string>& args) {
+struct ToolRun {
+  int status;
+  std::string output;
+};
+
+ToolRun try_tool(const std::vector<std::string>& args) {
   std::vector<std::string> argv{flisp::test::flisp_program()};
   argv.insert(argv.end(), args.begin(), args.end());
   ChildProcess tool(argv);
   const int status = tool.wait_exit(30s);
-  INFO("flisp " << args[0] << " " << args[1] << " printed:\n" << tool.output());
-  REQUIRE(status == 0);
-  return tool.output();
+  return {status, tool.output()};
+}
+
+std::string run_tool(const std::vector<std::string>& args) {
+  const ToolRun run = try_tool(args);
+  INFO("flisp " << args[0] << " " << args[1] << " printed:\n" << run.output);
+  REQUIRE(run.status == 0);
+  return run.output;
 }
 
 }  // namespace
@@ -64,9 +74,11 @@ TEST_CASE("two processes exchange 1 MiB clouds over shared memory and stop clean
     // Health is published once a second: wait until it reports the route.
     REQUIRE(flisp::test::wait_until(
         [&] {
-          const std::string info = run_tool({"topic", "info", "lidar/points", "--deployment", file});
-          return info.find("producer/lidar output cloud: shm") != std::string::npos &&
-                 info.find("consumer/monitor input cloud: shm") != std::string::npos;
+          // Until discovery has found the topic, info exits 1: ask again.
+          const ToolRun info = try_tool({"topic", "info", "lidar/points", "--deployment", file});
+          return info.status == 0 &&
+                 info.output.find("producer/lidar output cloud: shm") != std::string::npos &&
+                 info.output.find("consumer/monitor input cloud: shm") != std::string::npos;
         },
         20s));
     const std::string echo =
