@@ -77,36 +77,66 @@ ParameterTree ParameterTree::parse(const std::string& yaml_text, const std::stri
   return ParameterTree(root, file);
 }
 
-std::vector<std::string> ParameterTree::keys() const {
+namespace {
+
+// A value found by a dotted path, with the key that names it (for its location).
+struct Found {
+  YAML::Node key;    // undefined for the root
+  YAML::Node value;  // undefined when the path does not exist
+};
+
+// Walks "a.b.c" through nested mappings without creating anything (a const walk:
+// yaml-cpp's non-const operator[] would insert missing keys). Recursive, because
+// assigning a YAML::Node would rewrite the node it refers to: every Found is
+// copy-constructed, never assigned.
+Found find_in(const YAML::Node& key, const YAML::Node& value, const std::string& path,
+              std::size_t begin) {
+  if (begin > path.size()) return {key, value};
+  if (!value.IsMap()) return {YAML::Node(), YAML::Node(YAML::NodeType::Undefined)};
+  const std::size_t dot = path.find('.', begin);
+  const std::size_t end = dot == std::string::npos ? path.size() : dot;
+  const std::string segment = path.substr(begin, end - begin);
+  for (const auto& pair : value) {
+    if (pair.first.Scalar() == segment) return find_in(pair.first, pair.second, path, end + 1);
+  }
+  return {YAML::Node(), YAML::Node(YAML::NodeType::Undefined)};
+}
+
+Found find(const YAML::Node& root, const std::string& path) {
+  if (path.empty()) return {YAML::Node(), root};
+  return find_in(YAML::Node(), root, path, 0);
+}
+
+}  // namespace
+
+std::vector<std::string> ParameterTree::keys(const std::string& group) const {
   std::vector<std::string> result;
-  for (const auto& pair : impl_->node) result.push_back(pair.first.Scalar());
+  const YAML::Node value = find(impl_->node, group).value;
+  if (!value.IsMap()) return result;
+  for (const auto& pair : value) result.push_back(pair.first.Scalar());
   return result;
 }
 
 bool ParameterTree::has(const std::string& key) const {
-  const YAML::Node& node = impl_->node;
-  return node[key].IsDefined();
+  return find(impl_->node, key).value.IsDefined();
 }
 
 SourceLocation ParameterTree::location(const std::string& key) const {
   if (!key.empty()) {
-    for (const auto& pair : impl_->node) {
-      if (pair.first.Scalar() == key) return location_of(pair.first, impl_->file);
-    }
+    const Found found = find(impl_->node, key);
+    if (found.value.IsDefined()) return location_of(found.key, impl_->file);
   }
   return location_of(impl_->node, impl_->file);
 }
 
 std::optional<std::string> ParameterTree::scalar(const std::string& key) const {
-  const YAML::Node& node = impl_->node;
-  const YAML::Node value = node[key];
+  const YAML::Node value = find(impl_->node, key).value;
   if (!value.IsScalar()) return std::nullopt;
   return value.Scalar();
 }
 
 std::optional<std::vector<std::string>> ParameterTree::scalar_list(const std::string& key) const {
-  const YAML::Node& node = impl_->node;
-  const YAML::Node value = node[key];
+  const YAML::Node value = find(impl_->node, key).value;
   if (!value.IsSequence()) return std::nullopt;
   std::vector<std::string> result;
   for (const YAML::Node& element : value) {
@@ -117,8 +147,7 @@ std::optional<std::vector<std::string>> ParameterTree::scalar_list(const std::st
 }
 
 std::string ParameterTree::kind(const std::string& key) const {
-  const YAML::Node& node = impl_->node;
-  const YAML::Node value = node[key];
+  const YAML::Node value = find(impl_->node, key).value;
   switch (value.Type()) {
     case YAML::NodeType::Scalar:
       return "scalar";

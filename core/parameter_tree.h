@@ -32,7 +32,13 @@ class ParameterTree {
   /// key (at any depth) or a top level that is not a mapping.
   static ParameterTree parse(const std::string& yaml_text, const std::string& file = "<text>");
 
-  std::vector<std::string> keys() const;
+  // Keys may be dotted paths into nested mappings: "binning.horizon_m" is the
+  // key horizon_m of the mapping under binning (a key containing a dot itself
+  // cannot be reached).
+
+  /// Keys of the top-level mapping, or of the mapping at `group` (empty when
+  /// `group` is absent or not a mapping).
+  std::vector<std::string> keys(const std::string& group = "") const;
   bool has(const std::string& key) const;
   /// Where `key` (or the mapping itself when key is empty or absent) was written.
   SourceLocation location(const std::string& key = "") const;

@@ -1,5 +1,6 @@
 #include "core/parameters.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -182,6 +183,42 @@ struct ParameterDeclaration::Impl {
     add(where(field.name), "parameter '" + field.name + "' = " + shown_value(field) + ": " + text);
   }
 
+  /// Reports every key of the config under `group` ("" for the top level, else
+  /// "name.") that no declared field or group of fields ("binning" for
+  /// "binning.horizon_m") names, and descends into the groups.
+  void check_unknown_keys(const std::vector<std::string>& declared, const std::string& group) {
+    // The names allowed at this level: declared fields and groups, without the prefix.
+    std::vector<std::string> known;
+    for (const std::string& name : declared) {
+      if (name.compare(0, group.size(), group) != 0) continue;
+      const std::string rest = name.substr(group.size());
+      const std::string first = rest.substr(0, rest.find('.'));
+      if (std::find(known.begin(), known.end(), first) == known.end()) known.push_back(first);
+    }
+    const std::string parent = group.empty() ? "" : group.substr(0, group.size() - 1);
+    for (const std::string& key : tree->keys(parent)) {
+      const std::string full = group + key;
+      if (std::find(declared.begin(), declared.end(), full) != declared.end()) continue;
+      const bool is_group = std::any_of(declared.begin(), declared.end(), [&](const std::string& n) {
+        return n.compare(0, full.size() + 1, full + ".") == 0;
+      });
+      if (!is_group) {
+        add(tree->location(full),
+            "unknown parameter '" + full + "' (" +
+                (known.empty() ? std::string("this component has no parameters")
+                               : "known" + (group.empty() ? std::string() : " in " + parent) +
+                                     ": " + join(known, ", ")) +
+                ")");
+      } else if (tree->kind(full) != "mapping") {
+        add(tree->location(full), "parameter group '" + full +
+                                      "' must be a mapping of its parameters, not a " +
+                                      tree->kind(full));
+      } else {
+        check_unknown_keys(declared, full + ".");
+      }
+    }
+  }
+
   template <class T>
   FieldCheck declare(ParameterDeclaration* owner, const std::string& name, T& value,
                      const std::string& description);
@@ -315,25 +352,29 @@ FieldCheck ParameterDeclaration::field(const std::string& name, std::vector<std:
 }
 
 void ParameterDeclaration::add_error(const std::string& where_field, const std::string& message) {
-  impl_->add(impl_->where(where_field),
-             where_field.empty() ? message : "parameter '" + where_field + "': " + message);
+  if (!where_field.empty()) {
+    impl_->add(impl_->where(where_field), "parameter '" + where_field + "': " + message);
+    return;
+  }
+  // A message that starts with a declared field's name ("binning.horizon_m = -5 is
+  // ...") is located where that field was written; the longest name wins.
+  std::string named;
+  for (const Field& field : impl_->fields) {
+    if (field.name.size() > named.size() && message.size() > field.name.size() &&
+        message.compare(0, field.name.size(), field.name) == 0 &&
+        message[field.name.size()] == ' ') {
+      named = field.name;
+    }
+  }
+  impl_->add(impl_->where(named), message);
 }
 
 void ParameterDeclaration::finish() {
   Impl& impl = *impl_;
   if (impl.tree != nullptr) {
-    std::vector<std::string> known;
-    for (const Field& field : impl.fields) known.push_back(field.name);
-    for (const std::string& key : impl.tree->keys()) {
-      bool declared = false;
-      for (const std::string& name : known) declared = declared || name == key;
-      if (declared) continue;
-      impl.add(impl.tree->location(key),
-               "unknown parameter '" + key + "' (" +
-                   (known.empty() ? std::string("this component has no parameters")
-                                  : "known: " + join(known, ", ")) +
-                   ")");
-    }
+    std::vector<std::string> declared;
+    for (const Field& field : impl.fields) declared.push_back(field.name);
+    impl.check_unknown_keys(declared, "");
   }
   if (impl.problems.empty()) return;
   // what() reads "location: problem" for every problem, one per line.

@@ -92,7 +92,9 @@ class ParameterDeclaration {
   FieldCheck field(const std::string& name, std::vector<std::string>& value,
                    const std::string& description);
 
-  /// Records a cross-field problem of validate(); `where_field` locates it.
+  /// Records a cross-field problem of validate(); `where_field` locates it. With no
+  /// `where_field`, a message that starts with a declared field's name followed by a
+  /// space is located at that field.
   void add_error(const std::string& where_field, const std::string& message);
   /// Throws one ConfigError listing every problem found (unknown keys
   /// included): what() has one "file:line:col: <label>: parameter 'x' = v: rule"

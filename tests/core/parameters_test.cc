@@ -52,6 +52,23 @@ struct WindowParams {
   std::string validate() const { return min_m < max_m ? "" : "min_m must be below max_m"; }
 };
 
+/// Fields in groups: "window.min_m" is min_m in the mapping under window.
+struct GroupedParams {
+  double gain = 1.0;
+  double near_m = 0.5;
+  double far_m = 10.0;
+  uint32_t depth = 2;
+  std::string validate() const {
+    return near_m < far_m ? "" : "window.far_m = " + std::to_string(far_m) + " is not beyond near_m";
+  }
+  void declare(flisp::core::ParameterDeclaration& d) {
+    d.field("gain", gain, "overall gain");
+    d.field("window.near_m", near_m, "near limit [m]").positive();
+    d.field("window.far_m", far_m, "far limit [m]").positive();
+    d.field("window.history.depth", depth, "history depth").range(1, 10);
+  }
+};
+
 const std::string kLabel = "component 'source' (demo/cloud_source)";
 
 SourceParams read_source(const std::string& yaml) {
@@ -164,6 +181,38 @@ TEST_CASE("parameters: unknown keys list the known ones", "[parameters]") {
   CHECK(error_of<WindowParams>("min_m: 1\nmax: 4\n") ==
         "demo.yaml:2:1: component 'source' (demo/cloud_source): unknown parameter 'max' "
         "(known: min_m, max_m)");
+}
+
+TEST_CASE("parameters: dotted names read nested mappings", "[parameters]") {
+  const ParameterTree tree =
+      ParameterTree::parse("gain: 2\nwindow:\n  far_m: 20\n  history:\n    depth: 7\n", "g.yaml");
+  const auto params = read_parameters<GroupedParams>(&tree, kLabel);
+  CHECK(params.gain == 2.0);
+  CHECK(params.near_m == 0.5);
+  CHECK(params.far_m == 20.0);
+  CHECK(params.depth == 7u);
+  CHECK(tree.location("window.history.depth").line == 5);
+  CHECK(tree.keys("window") == std::vector<std::string>{"far_m", "history"});
+  CHECK(tree.keys("gain").empty());
+  CHECK_FALSE(tree.has("window.depth"));
+}
+
+TEST_CASE("parameters: problems inside groups name the full path and its line", "[parameters]") {
+  CHECK(error_of<GroupedParams>("window:\n  near_m: -1\n") ==
+        "demo.yaml:2:3: component 'source' (demo/cloud_source): parameter 'window.near_m' = -1: "
+        "must be > 0");
+  CHECK(error_of<GroupedParams>("window:\n  far: 3\n") ==
+        "demo.yaml:2:3: component 'source' (demo/cloud_source): unknown parameter 'window.far' "
+        "(known in window: near_m, far_m, history)");
+  CHECK(error_of<GroupedParams>("windw:\n  far_m: 3\n") ==
+        "demo.yaml:1:1: component 'source' (demo/cloud_source): unknown parameter 'windw' "
+        "(known: gain, window)");
+  CHECK(error_of<GroupedParams>("gain: 1\nwindow:\n  near_m: 4\n  far_m: 3\n") ==
+        "demo.yaml:4:3: component 'source' (demo/cloud_source): window.far_m = 3.000000 is not "
+        "beyond near_m");
+  CHECK(error_of<GroupedParams>("window: 3\n") ==
+        "demo.yaml:1:1: component 'source' (demo/cloud_source): parameter group 'window' must be "
+        "a mapping of its parameters, not a scalar");
 }
 
 TEST_CASE("parameters: every problem is reported, one per line", "[parameters]") {
