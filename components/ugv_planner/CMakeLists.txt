@@ -1,18 +1,7 @@
 # FLISP UGV planner as a plain library (no DDS, no framework headers): the
 # paper's section IV-A, one concept per file pair. See docs/ugv_planner.md.
-flisp_library(flisp_ugv_planner
-  SOURCES
-    cloud_view.cc
-    stage_timer.cc
-    ugv_planner_params.cc
-    input_checks.cc
-    attitude_estimation.cc
-    dynamic_binning.cc
-    curvature_fitting.cc
-    centreline.cc
-    bayesian_outliers.cc
-    floor_height.cc
-    floor_projection.cc
-    obstacle_detection.cc
-    ugv_planner.cc
-  LIBS Eigen3::Eigen)
+# Every .cc here belongs to the library; the component adapter lives in
+# components/ugv_planner/component/.
+file(GLOB ugv_planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+flisp_library(flisp_ugv_planner SOURCES ${ugv_planner_sources} LIBS Eigen3::Eigen)
+add_subdirectory(config)

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "components/ugv_planner/ugv_planner_params.h"
+#include "components/ugv_planner/stage_params.h"
 
 namespace flisp::ugv {
 

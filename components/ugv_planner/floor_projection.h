@@ -13,7 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "components/ugv_planner/cloud_view.h"
-#include "components/ugv_planner/ugv_planner_params.h"
+#include "components/ugv_planner/stage_params.h"
 
 namespace flisp::ugv {
 

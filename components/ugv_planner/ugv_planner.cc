@@ -7,8 +7,9 @@
 #include "components/ugv_planner/bayesian_outliers.h"
 #include "components/ugv_planner/centreline.h"
 #include "components/ugv_planner/dynamic_binning.h"
-#include "components/ugv_planner/floor_height.h"
+#include "components/ugv_planner/floor_projection.h"
 #include "components/ugv_planner/input_checks.h"
+#include "components/ugv_planner/obstacle_detection.h"
 
 namespace flisp::ugv {
 
@@ -99,24 +100,47 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   }
   plan.outliers_corrected = corrected.corrected.size();
 
+  const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
+  std::vector<Eigen::Vector3d> floor_path;  // stage 6, in the LiDAR frame
   {
     ScopedStageTimer timer(plan.timings, "floor");
-    const FloorLine floor = estimate_floor_line(cloud, attitude.aligned_from_lidar, plan.step_m,
-                                                corrected.path, params.floor, params.input);
-    FloorLine used = floor;
-    if (!floor.valid) {
-      // The invert of the fitted cross-section, directly under the axis.
-      used.height_at_origin_m = section.centre_z_m - section.radius_m;
-      used.slope = 0.0;
-      warnings.push_back(floor.reason + "; path height from the tunnel cross-section's invert");
-    }
-    const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
-    plan.path_m.reserve(corrected.path.size());
-    for (const Eigen::Vector2d& p : corrected.path) {
-      plan.path_m.push_back(lidar_from_aligned *
-                            Eigen::Vector3d(p.x(), p.y(), used.height_m(p.x())));
+    const FloorProfile profile = project_path_onto_floor(
+        cloud, attitude.aligned_from_lidar, corrected.path, params.floor_projection, params.input);
+    plan.floor = profile.status;
+    if (profile.status == FloorProjectionStatus::sparse) warnings.push_back(profile.reason);
+    floor_path.reserve(corrected.path.size());
+    if (profile.has_profile()) {
+      for (const Eigen::Vector3d& p : profile.path_m) floor_path.push_back(lidar_from_aligned * p);
+    } else {
+      // No floor profile (water, silt, a blind floor): the invert of the stage-1
+      // cross-section, level, directly under the axis.
+      warnings.push_back(profile.reason + "; path height from the tunnel cross-section's invert");
+      const double invert_z = section.centre_z_m - section.radius_m;
+      for (const Eigen::Vector2d& p : corrected.path) {
+        floor_path.push_back(lidar_from_aligned * Eigen::Vector3d(p.x(), p.y(), invert_z));
+      }
     }
   }
+
+  {
+    ScopedStageTimer timer(plan.timings, "obstacles");
+    const Eigen::Vector3d up = lidar_from_aligned * Eigen::Vector3d::UnitZ();
+    const ObstacleDetection obstacles = detect_obstacles(cloud, floor_path, params.obstacles, up);
+    plan.obstacle_points = obstacles.points.size();
+    if (obstacles.blocked()) {
+      // Until Firefly avoidance (stage 8) exists, an obstacle in the corridor stops.
+      const ObstaclePoint& first = obstacles.points[obstacles.segment_hits
+                                                        [obstacles.first_blocked_segment].front()];
+      std::ostringstream out;
+      out << obstacles.points.size() << " obstacle points in the safety corridor, the nearest "
+          << first.arc_length_m << " m along the path, " << first.lateral_offset_m
+          << " m to the side, " << first.height_above_path_m
+          << " m high; avoidance (stage 8) is not built";
+      return finish(PlanStatus::stopped, out.str());
+    }
+  }
+  plan.path_m = std::move(floor_path);
+
   for (const Eigen::Vector3d& p : plan.path_m) {
     if (!p.allFinite()) {
       plan.path_m.clear();

@@ -1,12 +1,10 @@
 // The FLISP UGV planner (paper section IV-A) as one call: a LiDAR scan and the
 // accelerometer's specific force in, a path along the tunnel out.
 //
-// Built so far: stages 1-5 of docs/ugv_planner.md (attitude, dynamic binning,
-// curvature classification and fit, centreline, Bayesian outlier correction),
-// with the path's height from a simple floor line. Floor projection and obstacle
-// detection (stages 6-7) exist as functions (floor_projection.h,
-// obstacle_detection.h) not yet called here; firefly avoidance, pose
-// correction, pruning and the step-loss stop (stages 8-10) are not built yet.
+// Built so far: stages 1-7 of docs/ugv_planner.md (attitude, dynamic binning,
+// curvature classification and fit, centreline, Bayesian outlier correction,
+// floor projection, obstacle detection). An obstacle in the corridor stops the
+// plan until Firefly avoidance (stage 8) is wired in.
 #pragma once
 
 #include <cstddef>
@@ -18,6 +16,7 @@
 
 #include "components/ugv_planner/cloud_view.h"
 #include "components/ugv_planner/curvature_fitting.h"
+#include "components/ugv_planner/floor_projection.h"
 #include "components/ugv_planner/stage_timer.h"
 #include "components/ugv_planner/ugv_planner_params.h"
 
@@ -52,8 +51,13 @@ struct UgvPlan {
   double step_m = 0.0;  ///< eq. (3)
   SegmentShape shape = SegmentShape::straight;
   std::size_t outliers_corrected = 0;
+  /// Stage 6: how the floor profile went (a fallback to the cross-section's invert
+  /// unless ok or sparse).
+  FloorProjectionStatus floor = FloorProjectionStatus::invalid_input;
+  /// Stage 7: cloud points inside the safety corridor of the checked path.
+  std::size_t obstacle_points = 0;
   /// Per stage ("input", "attitude", "binning", "curvature_fit", "centreline",
-  /// "outliers", "floor") and "total", in milliseconds.
+  /// "outliers", "floor", "obstacles") and "total", in milliseconds.
   StageTimings timings;
 };
 

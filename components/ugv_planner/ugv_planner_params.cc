@@ -139,10 +139,11 @@ std::string UgvPlannerParams::validate() const {
   c.range("outliers.min_error_m", o.min_error_m, 0.0, 100.0, "m");
   c.count("outliers.min_path_points", o.min_path_points, 5, 100000);
 
-  c.range("floor.strip_half_width_m", floor.strip_half_width_m, 0.0, 20.0, "m", true);
-  c.count("floor.min_points_per_bin", floor.min_points_per_bin, 1, 100000);
-  c.range("floor.outlier_residual_m", floor.outlier_residual_m, 0.0, 100.0, "m", true);
-  return c.message();
+  if (!c.message().empty()) return c.message();
+  for (const std::string& stage : {floor_projection.validate(), obstacles.validate()}) {
+    if (!stage.empty()) return stage;
+  }
+  return "";
 }
 
 }  // namespace flisp::ugv

@@ -6,6 +6,7 @@ file(GLOB ugv_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(test_source ${ugv_tests})
   get_filename_component(test_name ${test_source} NAME_WE)
   flisp_test(ugv_${test_name} SOURCES ${test_source}
-    LIBS flisp_ugv_planner flisp_ugv_tunnel_scan flisp_test_support flisp_point_cloud_utils
+    LIBS flisp_ugv_planner flisp_ugv_planner_config flisp_ugv_tunnel_scan flisp_test_support
+      flisp_point_cloud_utils
     LABELS ugv_planner TIMEOUT 60)
 endforeach()

@@ -146,7 +146,13 @@ TEST_CASE("holes in the floor, noise and dropouts, a blind spot, a flat floor", 
     spec.holes.push_back({28.0, 40.0, -1.0, 4.0});
     const TunnelScan scan = make_tunnel_scan(spec);
     const UgvPlan p = plan_on(scan);
-    REQUIRE(p.status == PlanStatus::ok);
+    INFO(p.reason);
+    // Beyond the holes an OS1-64 sees only a few floor rings (they are metres apart
+    // at 20 m and more), too few for a profile: the path height falls back to the
+    // cross-section's invert, and the plan says so.
+    REQUIRE(p.status == PlanStatus::degraded);
+    CHECK_THAT(p.reason, Catch::Contains("floor projection") &&
+                             Catch::Contains("from the tunnel cross-section's invert"));
     const PathError e = error_of(spec, scan, p);
     CHECK(e.lateral_m < 0.02);
     CHECK(e.height_m < 0.05);
@@ -190,19 +196,26 @@ TEST_CASE("holes in the floor, noise and dropouts, a blind spot, a flat floor", 
   }
 }
 
-TEST_CASE("people ahead do not move the centreline (avoidance is stage 8, not built)",
+TEST_CASE("people beside the corridor leave the path alone; one in it is detected",
           "[planner]") {
   TunnelScanSpec spec;
   const UgvPlan clear = plan_on(make_tunnel_scan(spec));
-  spec.people.push_back({8.0, 0.5});
   spec.people.push_back({15.0, -2.0});
-  spec.people.push_back({22.0, 1.0});
-  const UgvPlan with_people = plan_on(make_tunnel_scan(spec));
-  REQUIRE(with_people.status == PlanStatus::ok);
-  REQUIRE(with_people.path_m.size() == clear.path_m.size());
+  spec.people.push_back({22.0, 1.5});
+  const UgvPlan beside = plan_on(make_tunnel_scan(spec));
+  REQUIRE(beside.status == PlanStatus::ok);
+  CHECK(beside.obstacle_points == 0);
+  REQUIRE(beside.path_m.size() == clear.path_m.size());
   for (std::size_t i = 0; i < clear.path_m.size(); ++i) {
-    CHECK((with_people.path_m[i] - clear.path_m[i]).norm() < 0.02);
+    CHECK((beside.path_m[i] - clear.path_m[i]).norm() < 0.02);
   }
+
+  spec.people.push_back({8.0, 0.2});
+  const UgvPlan ahead = plan_on(make_tunnel_scan(spec));
+  CHECK(ahead.obstacle_points > 20);
+  CHECK(ahead.status == PlanStatus::stopped);
+  CHECK_THAT(ahead.reason, Catch::Contains("safety corridor"));
+  CHECK(ahead.path_m.empty());
 }
 
 TEST_CASE("an unorganized cloud plans the same path", "[planner]") {
