@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "components/ugv_planner/attitude_estimation.h"
 #include "components/ugv_planner/bayesian_outliers.h"
@@ -189,5 +190,16 @@ UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
   }
   return result;
 }
+
+UgvPlanner::UgvPlanner(const UgvPlannerParams& params) : params_(params) {
+  const std::string problem = params_.validate();
+  if (!problem.empty()) throw std::invalid_argument("UGV planner parameters: " + problem);
+}
+
+UgvPlan UgvPlanner::plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2) {
+  return flisp::ugv::plan(cloud, specific_force_mps2, params_);
+}
+
+void UgvPlanner::reset() {}
 
 }  // namespace flisp::ugv

@@ -68,4 +68,22 @@ struct UgvPlan {
 UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
              const UgvPlannerParams& params);
 
+/// The planner for a stream of scans from one vehicle: plan() as above, plus what
+/// needs the frames before (the step-loss stop, stage 10). One instance per vehicle;
+/// not thread-safe.
+class UgvPlanner {
+ public:
+  /// Throws std::invalid_argument with UgvPlannerParams::validate()'s message.
+  explicit UgvPlanner(const UgvPlannerParams& params);
+
+  UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2);
+  /// Forgets the frames before (a new run, or a jump in the data, e.g. a replay seek).
+  void reset();
+
+  const UgvPlannerParams& params() const { return params_; }
+
+ private:
+  UgvPlannerParams params_;
+};
+
 }  // namespace flisp::ugv
