@@ -1,6 +1,5 @@
-// flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]:
-// framework benchmarks (tests/bench/). Internal: `--role sink|raw-sink` runs
-// the benchmark's child process.
+// flisp bench transport|ugv ...: the benchmarks of tests/bench/. Internal:
+// `bench transport --role sink|raw-sink` runs that benchmark's child process.
 #include <atomic>
 #include <cstdlib>
 #include <iostream>
@@ -8,6 +7,7 @@
 #include "apps/flisp/commands.h"
 #include "apps/flisp/signals.h"
 #include "tests/bench/transport_bench.h"
+#include "tests/bench/ugv_bench.h"
 
 namespace flisp::apps {
 
@@ -15,6 +15,7 @@ namespace {
 
 const char* kUsage =
     "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]\n"
+    "       flisp bench ugv [--frames N]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -26,7 +27,13 @@ const char* kUsage =
     "  --messages N  messages per fixed-rate step (default 200, quick 10)\n"
     "  --domain N    DDS domain of the benchmark (default 90)\n"
     "  --depth N     history and input-queue depth of the measured port, all cases (default 4)\n"
-    "  --json FILE   also write the results as JSON\n";
+    "  --json FILE   also write the results as JSON\n"
+    "  ugv         the FLISP UGV planner on one thread over 8 synthetic OS1-64 scans\n"
+    "              (64 x 1024: straight, yawed, bends, people, water holes): per-stage and\n"
+    "              total median, p99 and max, per-scenario times and statuses, peak RSS and\n"
+    "              heap growth; PASS/MISS for median <= 0.5 ms, p99 <= 2 ms, no growth.\n"
+    "options:\n"
+    "  --frames N    frames measured after 500 warm-up frames (default 10000)\n";
 
 bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
   char* end = nullptr;
@@ -36,6 +43,35 @@ bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
   return true;
 }
 
+int ugv_bench(const Args& args) {
+  bench::UgvBenchOptions options;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    uint64_t number = 0;
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::cout << kUsage;
+      return kExitOk;
+    } else if (args[i] == "--frames" && i + 1 < args.size()) {
+      if (!parse_number(args[++i], 100'000'000, number) || number < 1) {
+        std::cerr << "flisp bench: --frames '" << args[i] << "' must be an integer 1..100000000\n";
+        return kExitUsage;
+      }
+      options.frames = number;
+    } else {
+      std::cerr << "flisp bench: unexpected argument '" << args[i] << "'\n\n" << kUsage;
+      return kExitUsage;
+    }
+  }
+  StopSignals signals;
+  std::atomic<bool> stop{false};
+  signals.on_signal([&stop](int) { stop = true; });
+  options.cancelled = [&stop] { return stop.load(); };
+  if (!bench::run_ugv_bench(options, std::cout)) {
+    std::cerr << "flisp bench: interrupted\n";
+    return 128 + 2;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int bench_command(const Args& args) {
@@ -43,8 +79,10 @@ int bench_command(const Args& args) {
     (args.empty() ? std::cerr : std::cout) << kUsage;
     return args.empty() ? kExitUsage : kExitOk;
   }
+  if (args[0] == "ugv") return ugv_bench(args);
   if (args[0] != "transport") {
-    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport\n\n" << kUsage;
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv\n\n"
+              << kUsage;
     return kExitUsage;
   }
   bench::TransportBenchOptions options;

@@ -1,9 +1,11 @@
 #include "components/ugv_planner/ugv_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
+#include "components/ugv_planner/aligned_cloud.h"
 #include "components/ugv_planner/attitude_estimation.h"
 #include "components/ugv_planner/bayesian_outliers.h"
 #include "components/ugv_planner/centreline.h"
@@ -16,9 +18,16 @@ namespace flisp::ugv {
 
 namespace {
 
+// The low set's ceiling is this far above the highest point an obstacle box can
+// reach over the invert, so it never cuts into a stage's region (a path on the
+// curved floor beside the invert, a box tilted with the floor).
+constexpr double kCeilingMarginM = 0.5;
+// Points more than this behind the LiDAR are not kept: the path starts ahead of it.
+constexpr float kBehindMarginM = 0.5f;
+
 // The stages in order, filling `plan`; returns early with status and reason set.
 void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
-                const UgvPlannerParams& params, UgvPlan& plan) {
+                const UgvPlannerParams& params, PlanWorkspace& workspace, UgvPlan& plan) {
   std::vector<std::string> warnings;
   auto finish = [&plan](PlanStatus status, const std::string& reason) {
     plan.status = status;
@@ -67,14 +76,32 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     }
   }
 
+  // Stages 2-8 read only the points ahead and below the height they look at, in
+  // the aligned frame (aligned_cloud.h).
+  const double band_half = params.binning.edge_band_half_height_m;
+  {
+    ScopedStageTimer timer(plan.timings, "align");
+    AlignedRegion region;
+    region.min_x_m = -kBehindMarginM;
+    const double invert_z = section.centre_z_m - section.radius_m;
+    region.low_ceiling_at_origin_m = static_cast<float>(
+        invert_z + params.obstacles.max_height_above_path_m + kCeilingMarginM);
+    region.ceiling_grade = static_cast<float>(params.floor_projection.max_floor_grade);
+    region.band_min_z_m = static_cast<float>(section.centre_z_m - band_half);
+    region.band_max_z_m = static_cast<float>(section.centre_z_m + band_half);
+    make_aligned_cloud(cloud, attitude.aligned_from_lidar, region, params.input,
+                       workspace.aligned);
+  }
+  const CloudView low = workspace.aligned.low.view();
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+
   BoundaryBins bins;
   {
     ScopedStageTimer timer(plan.timings, "binning");
     plan.step_m = dynamic_step_m(attitude.yaw.yaw_rad, params.binning);
-    const double half = params.binning.edge_band_half_height_m;
-    bins =
-        bin_boundaries(cloud, attitude.aligned_from_lidar, plan.step_m, section.centre_z_m - half,
-                       section.centre_z_m + half, params.binning, params.input);
+    bins = bin_boundaries(workspace.aligned.band.view(), identity, plan.step_m,
+                          section.centre_z_m - band_half, section.centre_z_m + band_half,
+                          params.binning, params.input);
     assign_walls(bins, section.centre_y_m, 0.5 * attitude.tunnel_diameter_m);
     apply_edge_continuity(bins, params.binning.edge_max_jump_m);
   }
@@ -101,32 +128,29 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   }
   plan.outliers_corrected = corrected.corrected.size();
 
-  const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
-  std::vector<Eigen::Vector3d> floor_path;  // stage 6, in the LiDAR frame
+  std::vector<Eigen::Vector3d> floor_path;  // stage 6, in the aligned frame
   {
     ScopedStageTimer timer(plan.timings, "floor");
-    const FloorProfile profile = project_path_onto_floor(
-        cloud, attitude.aligned_from_lidar, corrected.path, params.floor_projection, params.input);
+    const FloorProfile profile = project_path_onto_floor(low, identity, corrected.path,
+                                                         params.floor_projection, params.input);
     plan.floor = profile.status;
     if (profile.status == FloorProjectionStatus::sparse) warnings.push_back(profile.reason);
-    floor_path.reserve(corrected.path.size());
     if (profile.has_profile()) {
-      for (const Eigen::Vector3d& p : profile.path_m) floor_path.push_back(lidar_from_aligned * p);
+      floor_path = profile.path_m;
     } else {
       // No floor profile (water, silt, a blind floor): the invert of the stage-1
       // cross-section, level, directly under the axis.
       warnings.push_back(profile.reason + "; path height from the tunnel cross-section's invert");
       const double invert_z = section.centre_z_m - section.radius_m;
-      for (const Eigen::Vector2d& p : corrected.path) {
-        floor_path.push_back(lidar_from_aligned * Eigen::Vector3d(p.x(), p.y(), invert_z));
-      }
+      floor_path.reserve(corrected.path.size());
+      for (const Eigen::Vector2d& p : corrected.path) floor_path.emplace_back(p.x(), p.y(), invert_z);
     }
   }
 
   {
     ScopedStageTimer timer(plan.timings, "obstacles");
-    const Eigen::Vector3d up = lidar_from_aligned * Eigen::Vector3d::UnitZ();
-    const ObstacleDetection obstacles = detect_obstacles(cloud, floor_path, params.obstacles, up);
+    const ObstacleDetection obstacles =
+        detect_obstacles(low, floor_path, params.obstacles, Eigen::Vector3d::UnitZ());
     plan.obstacle_points = obstacles.points.size();
     if (obstacles.blocked()) {
       // Until Firefly avoidance (stage 8) exists, an obstacle in the corridor stops.
@@ -140,7 +164,9 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
       return finish(PlanStatus::stopped, out.str());
     }
   }
-  plan.path_m = std::move(floor_path);
+  const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
+  plan.path_m.reserve(floor_path.size());
+  for (const Eigen::Vector3d& p : floor_path) plan.path_m.push_back(lidar_from_aligned * p);
 
   for (const Eigen::Vector3d& p : plan.path_m) {
     if (!p.allFinite()) {
@@ -178,17 +204,23 @@ const char* to_string(PlanStatus status) {
   return "unknown";
 }
 
-UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
-             const UgvPlannerParams& params) {
+UgvPlan plan_with(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+                  const UgvPlannerParams& params, PlanWorkspace& workspace) {
   UgvPlan result;
   {
     ScopedStageTimer timer(result.timings, "total");
-    run_stages(cloud, specific_force_mps2, params, result);
+    run_stages(cloud, specific_force_mps2, params, workspace, result);
     if (result.status != PlanStatus::ok && result.status != PlanStatus::degraded) {
       result.path_m.clear();
     }
   }
   return result;
+}
+
+UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+             const UgvPlannerParams& params) {
+  PlanWorkspace workspace;
+  return plan_with(cloud, specific_force_mps2, params, workspace);
 }
 
 UgvPlanner::UgvPlanner(const UgvPlannerParams& params) : params_(params) {
@@ -197,7 +229,7 @@ UgvPlanner::UgvPlanner(const UgvPlannerParams& params) : params_(params) {
 }
 
 UgvPlan UgvPlanner::plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2) {
-  return flisp::ugv::plan(cloud, specific_force_mps2, params_);
+  return plan_with(cloud, specific_force_mps2, params_, workspace_);
 }
 
 void UgvPlanner::reset() {}

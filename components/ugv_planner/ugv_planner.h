@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "components/ugv_planner/aligned_cloud.h"
 #include "components/ugv_planner/cloud_view.h"
 #include "components/ugv_planner/curvature_fitting.h"
 #include "components/ugv_planner/floor_projection.h"
@@ -56,7 +57,7 @@ struct UgvPlan {
   FloorProjectionStatus floor = FloorProjectionStatus::invalid_input;
   /// Stage 7: cloud points inside the safety corridor of the checked path.
   std::size_t obstacle_points = 0;
-  /// Per stage ("input", "attitude", "binning", "curvature_fit", "centreline",
+  /// Per stage ("input", "attitude", "align", "binning", "curvature_fit", "centreline",
   /// "outliers", "floor", "obstacles") and "total", in milliseconds.
   StageTimings timings;
 };
@@ -67,6 +68,16 @@ struct UgvPlan {
 /// give status invalid_input or stopped with the reason.
 UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
              const UgvPlannerParams& params);
+
+/// Buffers one planning cycle reuses from the one before (no allocation per frame
+/// once they have grown to a scan's size).
+struct PlanWorkspace {
+  AlignedCloud aligned;
+};
+
+/// plan() with the caller's workspace.
+UgvPlan plan_with(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
+                  const UgvPlannerParams& params, PlanWorkspace& workspace);
 
 /// The planner for a stream of scans from one vehicle: plan() as above, plus what
 /// needs the frames before (the step-loss stop, stage 10). One instance per vehicle;
@@ -84,6 +95,7 @@ class UgvPlanner {
 
  private:
   UgvPlannerParams params_;
+  PlanWorkspace workspace_;
 };
 
 }  // namespace flisp::ugv

@@ -1,8 +1,12 @@
-# Framework benchmarks, run by `flisp bench ...` (docs/benchmarks.md).
-flisp_library(flisp_bench SOURCES transport_bench.cc LIBS flisp_runtime flisp_point_cloud_utils)
+# Benchmarks, run by `flisp bench ...` (docs/benchmarks.md).
+flisp_library(flisp_bench SOURCES bench_machine.cc transport_bench.cc ugv_bench.cc
+  LIBS flisp_runtime flisp_point_cloud_utils flisp_ugv_planner flisp_ugv_tunnel_scan)
 
-# Smoke test: the quick transport benchmark completes and prints its table
-# (targets are reported, not enforced: CI machines are shared and noisy).
+# Smoke tests: the quick benchmarks complete and print their tables (targets are
+# reported, not enforced: CI machines are shared and noisy).
 add_test(NAME bench_transport_quick COMMAND flisp bench transport --quick --domain 91)
 set_tests_properties(bench_transport_quick PROPERTIES TIMEOUT 120 LABELS bench
   PASS_REGULAR_EXPRESSION "bench transport: complete, 18 table rows")
+add_test(NAME bench_ugv_quick COMMAND flisp bench ugv --frames 500)
+set_tests_properties(bench_ugv_quick PROPERTIES TIMEOUT 120 LABELS bench
+  PASS_REGULAR_EXPRESSION "bench ugv: complete, [0-9]+ stages, 8 scenarios")

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
-#include <sys/utsname.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -49,6 +48,7 @@
 #include "core/runtime/process.h"
 #include "core/type_info.h"
 #include "flisp/msg/point_cloud.h"
+#include "tests/bench/bench_machine.h"
 
 namespace flisp::bench {
 
@@ -1087,41 +1087,12 @@ std::string json_escape(const std::string& text) {
   return out;
 }
 
-std::string read_first_line(const std::string& path, const std::string& key = "") {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (key.empty()) return line;
-    if (line.rfind(key, 0) == 0) {
-      const auto colon = line.find(':');
-      return colon == std::string::npos ? line : line.substr(colon + 2);
-    }
-  }
-  return "";
-}
-
 struct RunInfo {
   std::string date_utc;
   std::string machine;
   std::string load_start;
   std::string load_end;
 };
-
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[64];
-  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M UTC", &utc);
-  return text;
-}
-
-std::string machine_text() {
-  utsname name{};
-  uname(&name);
-  return std::to_string(std::thread::hardware_concurrency()) + " cores, " +
-         read_first_line("/proc/cpuinfo", "model name") + ", Linux " + name.release;
-}
 
 void write_json(const std::string& path, const TransportBenchReport& report, const RunInfo& info,
                 const Plan& plan, const TransportBenchOptions& options) {

@@ -1,0 +1,65 @@
+// The parts of a scan that stages 2-8 use, in the tunnel-aligned frame, made in
+// one pass per frame: every later stage then streams contiguous floats of just
+// the points it can use instead of re-reading, range-checking and rotating the
+// whole interleaved scan.
+//
+// A 360-degree LiDAR sees as much behind the vehicle as ahead of it, and most of
+// what it sees ahead is wall. The path's floor and obstacles are ahead and low
+// (the `low` set); the boundary points of eq. (5) are ahead at the height of the
+// tunnel axis (the `band` set). Points in neither are not needed after stage 1
+// (docs/ugv_planner.md, "How it is fast").
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "components/ugv_planner/cloud_view.h"
+#include "components/ugv_planner/stage_params.h"
+
+namespace flisp::ugv {
+
+/// Which points go where, in aligned coordinates. Only points with x >= min_x_m
+/// are kept. low: z <= low_ceiling_at_origin_m + ceiling_grade * max(x, 0) (a
+/// ceiling that rises ahead with the steepest floor grade the later stages accept).
+/// band: z in [band_min_z_m, band_max_z_m]. A point may be in both.
+struct AlignedRegion {
+  float min_x_m = -2.0f;
+  float low_ceiling_at_origin_m = 0.0f;
+  float ceiling_grade = 0.0f;
+  float band_min_z_m = 0.0f;
+  float band_max_z_m = 0.0f;
+};
+
+/// Points in the aligned frame, as three planar arrays, with each point's
+/// row-major index in the original scan: point i is (x[i], y[i], z[i]) for
+/// i < size(). The arrays only grow (to the largest scan seen), so a planner that
+/// owns one allocates only on its first frames.
+struct AlignedPoints {
+  std::vector<float> x;
+  std::vector<float> y;
+  std::vector<float> z;
+  std::vector<std::uint32_t> source_index;
+  std::size_t count = 0;
+
+  std::size_t size() const { return count; }
+  /// An unorganized CloudView (one row) over the arrays; valid until the next change.
+  CloudView view() const;
+};
+
+struct AlignedCloud {
+  AlignedPoints low;   ///< floor and obstacles (stages 6-8)
+  AlignedPoints band;  ///< boundary candidates (stage 2)
+};
+
+/// Fills `out` from the points of `cloud` whose range is within
+/// [limits.min_point_range_m, limits.max_point_range_m] (so no NaN or infinite
+/// point), rotated by `aligned_from_lidar` (q_d of eq. 2) and sorted into
+/// `region`'s sets. One pass, O(points).
+void make_aligned_cloud(const CloudView& cloud, const Eigen::Quaterniond& aligned_from_lidar,
+                        const AlignedRegion& region, const InputCheckParams& limits,
+                        AlignedCloud& out);
+
+}  // namespace flisp::ugv
