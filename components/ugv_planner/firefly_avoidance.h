@@ -51,8 +51,10 @@ struct FireflyParams {
   double negative_clearance_factor = 5.0;
   /// Early stop: Algorithm 2 ends as soon as the brightest firefly is within this of the
   /// exact maximum brightness over [y_min, y_max] (LateralCost::global_maximum()); 0
-  /// runs all T iterations unless the swarm reaches a fixed point.
-  double convergence_tolerance = 1e-3;
+  /// runs all T iterations unless the swarm reaches a fixed point. Brightness is in
+  /// metres of clearance: 0.01 leaves y_best within ~2 cm of the maximiser where eq. 19
+  /// has a kink (a gap's centre) and ~10 cm where its top is smooth and flat.
+  double convergence_tolerance = 0.01;
   /// Seed of the random numbers; the same seed gives the same result.
   std::uint64_t seed = 1;
 

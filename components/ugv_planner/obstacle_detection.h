@@ -20,8 +20,12 @@ namespace flisp::ugv {
 /// [-L_i/2, L_i/2] x [-lateral_half_width_m, lateral_half_width_m] x
 /// [min_height_above_path_m, max_height_above_path_m].
 struct ObstacleDetectionParams {
-  /// r of eq. (16): half the corridor's width, either side of the path (prototype 0.4).
-  double lateral_half_width_m = 0.4;
+  /// r of eq. (16): half the corridor's width, either side of the path. The
+  /// prototype's 0.4 m is half the paper's 0.8 m-wide UGV with no margin: a person
+  /// 0.5 m beside the path would not be seen, yet stage 8 must keep W_v/2 + M_s =
+  /// 0.9 m from every obstacle it passes. So r = W_v/2 + M_s (UgvPlannerParams::
+  /// validate() requires r >= avoidance's W_v/2 + M_s).
+  double lateral_half_width_m = 0.9;
   /// [z_min, z_max] of eq. (16), measured from the path (on the floor) along the box's
   /// up axis. Prototype: a 1.3 m tall box centred 0.8 m above the path point; the
   /// table's z in [0.2, 1.5] m is used (centre 0.85 m).

@@ -12,7 +12,10 @@
 #include "components/ugv_planner/dynamic_binning.h"
 #include "components/ugv_planner/floor_projection.h"
 #include "components/ugv_planner/input_checks.h"
+#include "components/ugv_planner/lateral_avoidance.h"
 #include "components/ugv_planner/obstacle_detection.h"
+#include "components/ugv_planner/path_pruning.h"
+#include "components/ugv_planner/pose_correction.h"
 
 namespace flisp::ugv {
 
@@ -24,6 +27,85 @@ namespace {
 constexpr double kCeilingMarginM = 0.5;
 // Points more than this behind the LiDAR are not kept: the path starts ahead of it.
 constexpr float kBehindMarginM = 0.5f;
+
+// How far ahead the scan itself shows the tunnel (stage 10's input): the farthest
+// bin with a measured (not inferred) boundary point, or observed floor station,
+// whichever is farther. A path is always extrapolated to the horizon; this is the
+// part of it that rests on evidence. The floor counts because a sluice gate hides
+// the boundary band beyond it while its opening still shows the floor.
+double view_reach_m(const FittedBoundaries& boundaries, const FloorProfile& profile) {
+  double reach = 0.0;
+  for (std::size_t i = 0; i < boundaries.left.size(); ++i) {
+    if (boundaries.left_measured[i]) reach = std::max(reach, boundaries.left[i].x());
+  }
+  for (std::size_t i = 0; i < boundaries.right.size(); ++i) {
+    if (boundaries.right_measured[i]) reach = std::max(reach, boundaries.right[i].x());
+  }
+  for (const FloorStation& station : profile.stations) {
+    if (station.weight > 0.0) reach = std::max(reach, station.x_m);
+  }
+  return reach;
+}
+
+// Stage 9, eq. (21)-(24), applied before the corridor check so that stages 7-8
+// check the path the vehicle will drive: the correction bends the near path
+// towards the vehicle's heading (by up to ~0.7 m at 0.35 rad of yaw), and the
+// paper's order (correction last) would leave that bend unchecked. Returns the
+// corrected path in the aligned frame (where the low points are).
+std::vector<Eigen::Vector3d> pose_corrected(const std::vector<Eigen::Vector3d>& floor_path,
+                                            const AttitudeEstimate& attitude,
+                                            const UgvPlannerParams& params, UgvPlan& plan,
+                                            std::vector<std::string>& warnings) {
+  const PoseCorrection corrected =
+      correct_pose(floor_path, attitude.roll_pitch.roll_rad, attitude.yaw.yaw_rad,
+                   attitude.aligned_from_lidar, params.pose_correction);
+  if (!corrected.valid) {
+    warnings.push_back("pose correction: " + corrected.reason + "; the exact transform is used");
+    return floor_path;
+  }
+  plan.pose_correction_applied = true;
+  plan.pose_transition_points = corrected.transition_points;
+  std::vector<Eigen::Vector3d> aligned;
+  aligned.reserve(corrected.path_m.size());
+  for (const Eigen::Vector3d& p : corrected.path_m) aligned.push_back(attitude.aligned_from_lidar * p);
+  return aligned;
+}
+
+// Stage 8's view of the cross-section at the vehicle: R_pipe, how deep the floor
+// under the path lies below the axis (R for a clean circular invert, less on silt)
+// and the path's offset from the axis.
+FloorCrossSection floor_cross_section(const TunnelCrossSection& section, double diameter_m,
+                                      const Eigen::Vector3d& path_start) {
+  FloorCrossSection floor;
+  floor.radius_m = 0.5 * diameter_m;
+  floor.floor_depth_m = std::clamp(section.centre_z_m - path_start.z(), 0.0, floor.radius_m);
+  floor.path_offset_from_axis_m = path_start.y() - section.centre_y_m;
+  return floor;
+}
+
+// Stage 8's parameters, with the height band and blocking rule of stage 7 (one
+// source for both, so the avoidance treats as obstacles what the check finds).
+LateralAvoidanceParams avoidance_params(const UgvPlannerParams& params) {
+  LateralAvoidanceParams avoidance = params.avoidance;
+  avoidance.gather.min_height_m = params.obstacles.min_height_above_path_m;
+  avoidance.gather.max_height_m = params.obstacles.max_height_above_path_m;
+  avoidance.gather.min_point_range_m = params.obstacles.min_point_range_m;
+  avoidance.min_points_to_block = params.obstacles.min_points_to_block;
+  return avoidance;
+}
+
+// Highest point a stage-8 search can look at above the invert beside the path: the
+// box top over the floor's rise at the edge of the searched width.
+double highest_obstacle_point_above_invert_m(const UgvPlannerParams& params, double radius_m) {
+  const FireflyParams& f = params.avoidance.firefly;
+  const double search_edge_m =
+      std::min(radius_m - f.required_clearance_m(), f.max_inclination * radius_m) +
+      f.required_clearance_m();
+  const double rise_m =
+      search_edge_m < radius_m ? radius_m - std::sqrt(radius_m * radius_m - search_edge_m * search_edge_m)
+                               : radius_m;
+  return params.obstacles.max_height_above_path_m + rise_m;
+}
 
 // The stages in order, filling `plan`; returns early with status and reason set.
 void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
@@ -85,7 +167,9 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     region.min_x_m = -kBehindMarginM;
     const double invert_z = section.centre_z_m - section.radius_m;
     region.low_ceiling_at_origin_m = static_cast<float>(
-        invert_z + params.obstacles.max_height_above_path_m + kCeilingMarginM);
+        invert_z +
+        highest_obstacle_point_above_invert_m(params, 0.5 * attitude.tunnel_diameter_m) +
+        kCeilingMarginM);
     region.ceiling_grade = static_cast<float>(params.floor_projection.max_floor_grade);
     region.band_min_z_m = static_cast<float>(section.centre_z_m - band_half);
     region.band_max_z_m = static_cast<float>(section.centre_z_m + band_half);
@@ -134,6 +218,7 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     const FloorProfile profile = project_path_onto_floor(low, identity, corrected.path,
                                                          params.floor_projection, params.input);
     plan.floor = profile.status;
+    plan.view_reach_m = view_reach_m(boundaries, profile);
     if (profile.status == FloorProjectionStatus::sparse) warnings.push_back(profile.reason);
     if (profile.has_profile()) {
       floor_path = profile.path_m;
@@ -147,26 +232,50 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     }
   }
 
+  std::vector<Eigen::Vector3d> drive_path;  // the path to drive, aligned frame
+  {
+    ScopedStageTimer timer(plan.timings, "pose_correction");
+    drive_path = pose_corrected(floor_path, attitude, params, plan, warnings);
+  }
+
+  ObstacleDetection obstacles;
   {
     ScopedStageTimer timer(plan.timings, "obstacles");
-    const ObstacleDetection obstacles =
-        detect_obstacles(low, floor_path, params.obstacles, Eigen::Vector3d::UnitZ());
-    plan.obstacle_points = obstacles.points.size();
-    if (obstacles.blocked()) {
-      // Until Firefly avoidance (stage 8) exists, an obstacle in the corridor stops.
-      const ObstaclePoint& first = obstacles.points[obstacles.segment_hits
-                                                        [obstacles.first_blocked_segment].front()];
-      std::ostringstream out;
-      out << obstacles.points.size() << " obstacle points in the safety corridor, the nearest "
-          << first.arc_length_m << " m along the path, " << first.lateral_offset_m
-          << " m to the side, " << first.height_above_path_m
-          << " m high; avoidance (stage 8) is not built";
-      return finish(PlanStatus::stopped, out.str());
+    obstacles = detect_obstacles(low, drive_path, params.obstacles, Eigen::Vector3d::UnitZ());
+  }
+  plan.obstacle_points = obstacles.points.size();
+
+  if (obstacles.blocked()) {
+    ScopedStageTimer timer(plan.timings, "avoidance");
+    const LateralAvoidance avoided = avoid_obstacles(
+        low, drive_path, Eigen::Vector3d::UnitZ(), obstacles,
+        floor_cross_section(section, attitude.tunnel_diameter_m, drive_path.front()),
+        avoidance_params(params));
+    plan.avoided = avoided.clusters;
+    if (avoided.status == AvoidanceStatus::infeasible) {
+      return finish(PlanStatus::stopped, "blocked: " + avoided.reason);
+    }
+    if (avoided.status == AvoidanceStatus::invalid_input) {
+      return finish(PlanStatus::stopped, "obstacle avoidance failed: " + avoided.reason);
+    }
+    drive_path = avoided.path_m;
+  }
+
+  {
+    ScopedStageTimer timer(plan.timings, "pruning");
+    const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
+    std::vector<Eigen::Vector3d> lidar_path;
+    lidar_path.reserve(drive_path.size());
+    for (const Eigen::Vector3d& p : drive_path) lidar_path.push_back(lidar_from_aligned * p);
+    const PathPruning pruned = prune_collinear_points(lidar_path, params.path_pruning);
+    if (pruned.valid) {
+      plan.points_pruned = lidar_path.size() - pruned.path_m.size();
+      plan.path_m = pruned.path_m;
+    } else {
+      warnings.push_back("pruning: " + pruned.reason + "; the path is not pruned");
+      plan.path_m = std::move(lidar_path);
     }
   }
-  const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
-  plan.path_m.reserve(floor_path.size());
-  for (const Eigen::Vector3d& p : floor_path) plan.path_m.push_back(lidar_from_aligned * p);
 
   for (const Eigen::Vector3d& p : plan.path_m) {
     if (!p.allFinite()) {
@@ -184,7 +293,8 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   summary << to_string(plan.shape) << " tunnel of diameter " << plan.tunnel_diameter_m << " m"
           << (plan.tunnel_diameter_estimated ? " (estimated)" : "") << ", yaw " << plan.yaw_rad
           << " rad, " << plan.path_m.size() << " points every " << plan.step_m << " m, "
-          << plan.outliers_corrected << " outliers corrected";
+          << plan.outliers_corrected << " outliers corrected, " << plan.avoided.size()
+          << " obstacles avoided";
   finish(PlanStatus::ok, summary.str());
 }
 
@@ -223,15 +333,30 @@ UgvPlan plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2,
   return plan_with(cloud, specific_force_mps2, params, workspace);
 }
 
-UgvPlanner::UgvPlanner(const UgvPlannerParams& params) : params_(params) {
-  const std::string problem = params_.validate();
+namespace {
+const UgvPlannerParams& checked(const UgvPlannerParams& params) {
+  const std::string problem = params.validate();
   if (!problem.empty()) throw std::invalid_argument("UGV planner parameters: " + problem);
+  return params;
 }
+}  // namespace
+
+UgvPlanner::UgvPlanner(const UgvPlannerParams& params)
+    : params_(checked(params)), step_loss_(params_.step_loss) {}
 
 UgvPlan UgvPlanner::plan(const CloudView& cloud, const Eigen::Vector3d& specific_force_mps2) {
-  return plan_with(cloud, specific_force_mps2, params_, workspace_);
+  UgvPlan result = plan_with(cloud, specific_force_mps2, params_, workspace_);
+  // Stage 10 watches the frames that made a path; a frame refused for its own
+  // reasons (bad input, no tunnel, blocked) says nothing about the view collapsing.
+  if (result.status != PlanStatus::ok && result.status != PlanStatus::degraded) return result;
+  if (step_loss_.update(result.view_reach_m).stopped) {
+    result.status = PlanStatus::stopped;
+    result.reason = "step loss: " + step_loss_.reason();
+    result.path_m.clear();
+  }
+  return result;
 }
 
-void UgvPlanner::reset() {}
+void UgvPlanner::reset() { step_loss_.reset(); }
 
 }  // namespace flisp::ugv

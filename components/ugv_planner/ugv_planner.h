@@ -1,10 +1,10 @@
 // The FLISP UGV planner (paper section IV-A) as one call: a LiDAR scan and the
 // accelerometer's specific force in, a path along the tunnel out.
 //
-// Built so far: stages 1-7 of docs/ugv_planner.md (attitude, dynamic binning,
-// curvature classification and fit, centreline, Bayesian outlier correction,
-// floor projection, obstacle detection). An obstacle in the corridor stops the
-// plan until Firefly avoidance (stage 8) is wired in.
+// Every stage of docs/ugv_planner.md: attitude, dynamic binning, curvature
+// classification and fit, centreline, Bayesian outlier correction, floor
+// projection, pose correction, obstacle detection, Firefly avoidance and pruning in
+// plan(); the step-loss stop, which needs the frames before, in UgvPlanner.
 #pragma once
 
 #include <cstddef>
@@ -18,7 +18,9 @@
 #include "components/ugv_planner/cloud_view.h"
 #include "components/ugv_planner/curvature_fitting.h"
 #include "components/ugv_planner/floor_projection.h"
+#include "components/ugv_planner/lateral_avoidance.h"
 #include "components/ugv_planner/stage_timer.h"
+#include "components/ugv_planner/step_loss.h"
 #include "components/ugv_planner/ugv_planner_params.h"
 
 namespace flisp::ugv {
@@ -37,8 +39,8 @@ struct UgvPlan {
   /// Human-readable: for ok a one-line summary; otherwise what went wrong, with values.
   std::string reason;
   /// Path points in the LiDAR frame (x forward, y left, z up), metres, on the floor,
-  /// ordered away from the vehicle, one per bin out to path_horizon_m. Empty unless
-  /// status is ok or degraded.
+  /// ordered away from the vehicle out to path_horizon_m: one per bin, less the
+  /// collinear points pruning removed. Empty unless status is ok or degraded.
   std::vector<Eigen::Vector3d> path_m;
 
   // What the stages found (zero/identity where a stage did not run).
@@ -57,8 +59,20 @@ struct UgvPlan {
   FloorProjectionStatus floor = FloorProjectionStatus::invalid_input;
   /// Stage 7: cloud points inside the safety corridor of the checked path.
   std::size_t obstacle_points = 0;
+  /// Stage 8: the obstacle clusters passed, each at its lateral offset.
+  std::vector<AvoidedCluster> avoided;
+  /// Stage 9: whether the pose correction of eq. (21)-(24) shaped the path (false
+  /// when it failed), over how many points, and how many collinear points pruning
+  /// removed.
+  bool pose_correction_applied = false;
+  std::size_t pose_transition_points = 0;
+  std::size_t points_pruned = 0;
+  /// Stage 10's input: how far ahead (aligned x, m) the scan shows measured tunnel
+  /// boundaries or floor.
+  double view_reach_m = 0.0;
   /// Per stage ("input", "attitude", "align", "binning", "curvature_fit", "centreline",
-  /// "outliers", "floor", "obstacles") and "total", in milliseconds.
+  /// "outliers", "floor", "pose_correction", "obstacles", "avoidance" (only when
+  /// something blocks the corridor), "pruning") and "total", in milliseconds.
   StageTimings timings;
 };
 
@@ -96,6 +110,7 @@ class UgvPlanner {
  private:
   UgvPlannerParams params_;
   PlanWorkspace workspace_;
+  StepLossMonitor step_loss_;
 };
 
 }  // namespace flisp::ugv

@@ -140,10 +140,27 @@ std::string UgvPlannerParams::validate() const {
   c.count("outliers.min_path_points", o.min_path_points, 5, 100000);
 
   if (!c.message().empty()) return c.message();
-  for (const std::string& stage : {floor_projection.validate(), obstacles.validate()}) {
+  for (const std::string& stage : {floor_projection.validate(), obstacles.validate(),
+                                   pose_correction.validate(), path_pruning.validate(),
+                                   step_loss.validate()}) {
     if (!stage.empty()) return stage;
   }
-  return "";
+  if (obstacles.lateral_half_width_m < avoidance.firefly.required_clearance_m()) {
+    std::ostringstream out;
+    out << "obstacles.lateral_half_width_m = " << obstacles.lateral_half_width_m
+        << " is narrower than the clearance stage 8 keeps, avoidance.firefly."
+           "vehicle_width_m / 2 + safety_margin_m = "
+        << avoidance.firefly.required_clearance_m()
+        << " m: an obstacle that close beside the path would not be detected";
+    return out.str();
+  }
+  // Stage 8's messages name "firefly.x", "smoothing.x" or "avoidance.x"; in these
+  // parameters all of them live under avoidance.
+  std::string avoidance_problem = avoidance.validate();
+  if (avoidance_problem.rfind("firefly.", 0) == 0 || avoidance_problem.rfind("smoothing.", 0) == 0) {
+    avoidance_problem = "avoidance." + avoidance_problem;
+  }
+  return avoidance_problem;
 }
 
 }  // namespace flisp::ugv

@@ -8,8 +8,12 @@
 #include <string>
 
 #include "components/ugv_planner/floor_projection.h"
+#include "components/ugv_planner/lateral_avoidance.h"
 #include "components/ugv_planner/obstacle_detection.h"
+#include "components/ugv_planner/path_pruning.h"
+#include "components/ugv_planner/pose_correction.h"
 #include "components/ugv_planner/stage_params.h"
+#include "components/ugv_planner/step_loss.h"
 
 namespace flisp::ugv {
 
@@ -21,6 +25,12 @@ struct UgvPlannerParams {
   OutlierParams outliers;
   FloorProjectionParams floor_projection;
   ObstacleDetectionParams obstacles;
+  /// Stage 8. Its height band and blocking rule (gather.*, min_points_to_block) are
+  /// not its own: plan() takes them from `obstacles`.
+  LateralAvoidanceParams avoidance;
+  PoseCorrectionParams pose_correction;
+  PathPruningParams path_pruning;
+  StepLossParams step_loss;
 
   /// "" when every field is in range and the fields agree with each other, else a
   /// message naming the field, its value and what is allowed, e.g.

@@ -26,8 +26,16 @@ std::vector<Eigen::Vector3d> straight_path(double step_m = 3.0, double floor_z_m
   return path;
 }
 
+// The geometry tests below use the prototype's corridor, r = 0.4 m (the default is
+// W_v/2 + M_s = 0.9 m, see ObstacleDetectionParams).
+ObstacleDetectionParams prototype_corridor() {
+  ObstacleDetectionParams params;
+  params.lateral_half_width_m = 0.4;
+  return params;
+}
+
 ObstacleDetection detect(const test::TunnelScan& scan, const std::vector<Eigen::Vector3d>& path,
-                         const ObstacleDetectionParams& params = {}) {
+                         const ObstacleDetectionParams& params = prototype_corridor()) {
   return detect_obstacles(scan.view(), path, params);
 }
 
@@ -136,7 +144,7 @@ TEST_CASE("several people: each in its own segment, the first blocked is the nea
     for (const std::size_t k : d.segment_hits[i]) CHECK(d.points[k].segment == i);
 
   SECTION("min_points_to_block skips a segment with too few points") {
-    ObstacleDetectionParams strict;
+    ObstacleDetectionParams strict = prototype_corridor();
     strict.min_points_to_block = d.hits(2) + 1;
     const ObstacleDetection s = detect(test::make_tunnel_scan(spec), straight_path(), strict);
     CHECK(s.first_blocked_segment != 2);
@@ -154,13 +162,13 @@ TEST_CASE("the ceiling above z_max and the floor below z_min are not obstacles",
   const std::vector<Eigen::Vector3d> path = straight_path(3.0, -0.6);
   CHECK(total_hits(detect(scan, path)) == 0);
 
-  ObstacleDetectionParams tall;
+  ObstacleDetectionParams tall = prototype_corridor();
   tall.max_height_above_path_m = 2.0;
   const ObstacleDetection ceiling = detect(scan, path, tall);
   CHECK(total_hits(ceiling) > 0);
   for (const ObstaclePoint& o : ceiling.points) CHECK(o.height_above_path_m >= 1.9);
 
-  ObstacleDetectionParams low;
+  ObstacleDetectionParams low = prototype_corridor();
   low.min_height_above_path_m = 0.05;
   const ObstacleDetection floor = detect(scan, path, low);
   CHECK(total_hits(floor) > 0);
@@ -235,7 +243,7 @@ TEST_CASE("rotated boxes: exact lateral limits on a diagonal and a sloped path",
   cloud.add(local(5.5, 0.0, 0.19));   // below z_min (measured across the slope)
   cloud.add(local(5.5, 0.0, 1.51));   // above z_max
   cloud.add(local(6.5, 0.0, 1.0));    // segment 6, inside
-  const ObstacleDetection d = detect_obstacles(cloud.view(), path, {});
+  const ObstacleDetection d = detect_obstacles(cloud.view(), path, prototype_corridor());
   CHECK(d.checked_path_points == 8);
   REQUIRE(d.points.size() == 3);
   CHECK(d.points[0].cloud_index == 0);

@@ -96,7 +96,8 @@ TEST_CASE("some infinite points: planned without them, degraded, counted", "[pla
   REQUIRE(p.status == PlanStatus::degraded);
   CHECK_THAT(p.reason, Catch::Contains(std::to_string(made_infinite) +
                                        " points with infinite coordinates were ignored"));
-  REQUIRE(p.path_m.size() == 17);
+  REQUIRE(p.path_m.size() >= 2);
+  CHECK(p.path_m.back().x() > 45.0);
   for (const auto& point : p.path_m) CHECK(point.y() == Approx(0.0).margin(0.02));
 }
 

@@ -74,6 +74,18 @@ TEST_CASE("fields that must agree with each other", "[params]") {
   p.attitude.tunnel_diameter_max_m = 10.0;
   CHECK_THAT(p.validate(),
              Catch::StartsWith("attitude.tunnel_diameter_max_m = 10 is outside (20, 1000]"));
+  p = {};
+  p.obstacles.lateral_half_width_m = 0.4;  // the prototype's corridor
+  CHECK_THAT(p.validate(),
+             Catch::StartsWith("obstacles.lateral_half_width_m = 0.4 is narrower than the "
+                               "clearance stage 8 keeps") &&
+                 Catch::Contains("= 0.9 m"));
+  p.avoidance.firefly.vehicle_width_m = 0.8;
+  p.avoidance.firefly.safety_margin_m = 0.0;
+  CHECK(p.validate().empty());
+  p = {};
+  p.avoidance.firefly.fireflies = 0;
+  CHECK_THAT(p.validate(), Catch::StartsWith("avoidance.firefly.fireflies"));
 }
 
 }  // namespace

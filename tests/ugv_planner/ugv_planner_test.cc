@@ -37,7 +37,19 @@ PathError error_of(const TunnelScanSpec& spec, const TunnelScan& scan, const Ugv
   return error;
 }
 
-UgvPlan plan_on(const TunnelScan& scan, const UgvPlannerParams& params = UgvPlannerParams{}) {
+// The path as the geometry of stages 1-8 gives it, to compare with the ray
+// caster's truth: no pose correction (it bends the near path towards the
+// vehicle's heading on purpose) and no pruning (one point per bin). Stage 9's
+// own effect is tested at the end of this file and in pose_correction_test.cc.
+UgvPlannerParams geometric_params() {
+  UgvPlannerParams params;
+  params.pose_correction.yaw_shrink = 0.0;
+  params.pose_correction.roll_shrink = 0.0;
+  params.path_pruning.collinear_tolerance_m = 0.0;
+  return params;
+}
+
+UgvPlan plan_on(const TunnelScan& scan, const UgvPlannerParams& params = geometric_params()) {
   return plan(scan.view(), scan.specific_force_mps2(), params);
 }
 
@@ -196,8 +208,26 @@ TEST_CASE("holes in the floor, noise and dropouts, a blind spot, a flat floor", 
   }
 }
 
-TEST_CASE("people beside the corridor leave the path alone; one in it is detected",
-          "[planner]") {
+// Smallest horizontal distance from the path (as a polyline, in the world) to the
+// surface of any person.
+double clearance_to_people_m(const TunnelScanSpec& spec, const TunnelScan& scan,
+                             const UgvPlan& plan) {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < plan.path_m.size(); ++i) {
+    const Eigen::Vector3d a = scan.world_from_lidar * plan.path_m[i];
+    const Eigen::Vector3d b = scan.world_from_lidar * plan.path_m[i + 1];
+    for (int k = 0; k <= 100; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (k / 100.0);
+      for (const test::Person& person : spec.people) {
+        const double d = std::hypot(p.x() - person.x_m, p.y() - person.y_m) - person.radius_m;
+        clearance = std::min(clearance, d);
+      }
+    }
+  }
+  return clearance;
+}
+
+TEST_CASE("people beside the corridor leave the path alone", "[planner]") {
   TunnelScanSpec spec;
   const UgvPlan clear = plan_on(make_tunnel_scan(spec));
   spec.people.push_back({15.0, -2.0});
@@ -205,17 +235,68 @@ TEST_CASE("people beside the corridor leave the path alone; one in it is detecte
   const UgvPlan beside = plan_on(make_tunnel_scan(spec));
   REQUIRE(beside.status == PlanStatus::ok);
   CHECK(beside.obstacle_points == 0);
+  CHECK(beside.avoided.empty());
   REQUIRE(beside.path_m.size() == clear.path_m.size());
   for (std::size_t i = 0; i < clear.path_m.size(); ++i) {
     CHECK((beside.path_m[i] - clear.path_m[i]).norm() < 0.02);
   }
+}
 
-  spec.people.push_back({8.0, 0.2});
-  const UgvPlan ahead = plan_on(make_tunnel_scan(spec));
-  CHECK(ahead.obstacle_points > 20);
-  CHECK(ahead.status == PlanStatus::stopped);
-  CHECK_THAT(ahead.reason, Catch::Contains("safety corridor"));
-  CHECK(ahead.path_m.empty());
+TEST_CASE("people in the corridor are passed at W_v/2 + M_s or more (stage 8)", "[planner]") {
+  const UgvPlannerParams defaults;
+  const double required = defaults.avoidance.firefly.required_clearance_m();  // 0.9 m
+  struct Case {
+    const char* name;
+    std::vector<test::Person> people;
+    double curve_radius_m;
+    bool avoided;  // false: they leave the corridor free, the path goes straight on
+  };
+  const std::vector<Case> cases = {
+      {"one on the axis", {{12.0, 0.0}}, 0.0, true},
+      {"one off-centre, 0.35 m from the path", {{12.0, 0.6}}, 0.0, true},
+      {"one 0.75 m from the path", {{12.0, -1.0}}, 0.0, true},
+      {"two on both sides, 1.35 m from the path", {{10.0, 1.6}, {10.5, -1.6}}, 0.0, false},
+      {"several along the tunnel", {{9.0, 0.3}, {20.0, -0.4}, {30.0, 0.0}}, 0.0, true},
+      {"one in a left bend", {{15.0, 0.0}}, 200.0, true},
+  };
+  for (const Case& c : cases) {
+    TunnelScanSpec spec;
+    spec.people = c.people;
+    spec.curve_radius_m = c.curve_radius_m;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    for (const UgvPlannerParams& params : {geometric_params(), defaults}) {
+      const UgvPlan p = plan_on(scan, params);
+      INFO(c.name << ": " << p.reason);
+      // degraded is allowed: a person on the path hides the floor behind it, which
+      // then is bridged over more than max_bridge_length_m.
+      REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+      CHECK(p.avoided.empty() == !c.avoided);
+      CHECK(clearance_to_people_m(spec, scan, p) >= required - 0.02);
+      CHECK(p.path_m.back().x() > 40.0);
+    }
+  }
+  SECTION("back on the axis after a single person") {
+    TunnelScanSpec spec;
+    spec.people = {{12.0, 0.0}};
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    REQUIRE(!p.path_m.empty());
+    REQUIRE(p.avoided.size() == 1);
+    CHECK(std::abs(p.avoided.front().offset_m) >= required);
+    for (const Eigen::Vector3d& point : p.path_m) {
+      if (point.x() > 25.0) CHECK(std::abs(point.y()) < 0.1);
+    }
+  }
+}
+
+TEST_CASE("a row of people with no gap wide enough stops the plan (stage 8 infeasible)",
+          "[planner]") {
+  TunnelScanSpec spec;
+  for (const double y : {-2.4, -1.2, 0.0, 1.2, 2.4}) spec.people.push_back({12.0, y});
+  const UgvPlan p = plan_on(make_tunnel_scan(spec));
+  CHECK(p.status == PlanStatus::stopped);
+  CHECK_THAT(p.reason, Catch::StartsWith("blocked: ") && Catch::Contains("widest gap"));
+  CHECK(p.path_m.empty());
 }
 
 TEST_CASE("an unorganized cloud plans the same path", "[planner]") {
@@ -257,4 +338,85 @@ TEST_CASE("degraded: a plan, with the fallback named", "[planner]") {
 }
 
 }  // namespace
+TEST_CASE("stage 9 with its defaults: the straight path pruned, the yawed start bent towards the "
+          "vehicle, the far path exact", "[planner]") {
+  SECTION("straight and centred: a few points, all on the axis") {
+    const TunnelScanSpec spec;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan(scan.view(), scan.specific_force_mps2(), UgvPlannerParams{});
+    REQUIRE(p.status == PlanStatus::ok);
+    CHECK(p.path_m.size() <= 6);
+    CHECK(p.points_pruned + p.path_m.size() == 17);
+    CHECK(p.path_m.back().x() > 45.0);
+    CHECK(error_of(spec, scan, p).lateral_m < 0.05);
+  }
+  SECTION("yawed 0.2 rad: the first segment turns part of the way to the vehicle's heading") {
+    TunnelScanSpec spec;
+    spec.yaw_rad = 0.2;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    UgvPlannerParams unpruned;
+    unpruned.path_pruning.collinear_tolerance_m = 0.0;
+    const UgvPlan bent = plan(scan.view(), scan.specific_force_mps2(), unpruned);
+    const UgvPlan exact = plan_on(scan);
+    REQUIRE(bent.status == PlanStatus::ok);
+    REQUIRE(bent.pose_correction_applied);
+    REQUIRE(bent.path_m.size() == exact.path_m.size());
+    // The tunnel runs at -0.2 rad in the LiDAR frame; the correction turns the
+    // first segment by 0.3 * 0.2 * (1 - 1/n_t) towards the LiDAR's x axis.
+    const auto heading = [](const UgvPlan& p) {
+      const Eigen::Vector3d d = p.path_m[1] - p.path_m[0];
+      return std::atan2(d.y(), d.x());
+    };
+    const double n_t = static_cast<double>(bent.pose_transition_points);
+    CHECK(heading(exact) == Approx(-0.2).margin(0.02));
+    CHECK(heading(bent) - heading(exact) == Approx(0.06 * (1.0 - 1.0 / n_t)).margin(0.005));
+    CHECK((bent.path_m.front() - exact.path_m.front()).norm() < 1e-9);
+    for (std::size_t i = bent.pose_transition_points; i < bent.path_m.size(); ++i) {
+      CHECK((bent.path_m[i] - exact.path_m[i]).norm() < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("UgvPlanner: the step-loss stop (stage 10) watches the view's reach frame by frame",
+          "[planner]") {
+  // A short view: the LiDAR sees 25 m; the path is still extrapolated to 50 m.
+  TunnelScanSpec spec;
+  spec.max_range_m = 25.0;
+  spec.cols = 512;
+  const TunnelScan short_view = make_tunnel_scan(spec);
+  spec.max_range_m = 120.0;
+  const TunnelScan full_view = make_tunnel_scan(spec);
+
+  UgvPlannerParams params;
+  params.step_loss.min_reach_m = 30.0;  // so that 25 m is too short
+  params.step_loss.resume_reach_m = 40.0;
+  params.step_loss.resume_frames = 3;
+  UgvPlanner planner(params);
+  const auto run = [&planner](const TunnelScan& scan) {
+    return planner.plan(scan.view(), scan.specific_force_mps2());
+  };
+
+  const UgvPlan first = run(full_view);
+  REQUIRE(first.status == PlanStatus::ok);
+  CHECK(first.view_reach_m > 45.0);
+  // The free function has no memory and plans on the short view.
+  const UgvPlan stateless = plan(short_view.view(), short_view.specific_force_mps2(), params);
+  INFO(stateless.reason);
+  REQUIRE(stateless.status != PlanStatus::stopped);
+  CHECK(stateless.view_reach_m == Approx(25.0).margin(3.0));
+
+  const UgvPlan stopped = run(short_view);
+  CHECK(stopped.status == PlanStatus::stopped);
+  CHECK_THAT(stopped.reason, Catch::StartsWith("step loss: "));
+  CHECK(stopped.path_m.empty());
+  // It stays stopped until the view has been long enough for resume_frames frames.
+  CHECK(run(full_view).status == PlanStatus::stopped);
+  CHECK(run(full_view).status == PlanStatus::stopped);
+  CHECK(run(full_view).status == PlanStatus::ok);
+
+  CHECK(run(short_view).status == PlanStatus::stopped);
+  planner.reset();
+  CHECK(run(full_view).status == PlanStatus::ok);
+}
+
 }  // namespace flisp::ugv

@@ -166,6 +166,69 @@ void declare_obstacles(core::ParameterDeclaration& d, ObstacleDetectionParams& p
           "points in a segment's box that block it");
 }
 
+void declare_avoidance(core::ParameterDeclaration& d, LateralAvoidanceParams& p) {
+  FireflyParams& f = p.firefly;
+  d.field("avoidance.firefly.fireflies", f.fireflies, "Alg. 2: N, fireflies");
+  d.field("avoidance.firefly.iterations", f.iterations, "Alg. 2: T, iterations at most");
+  d.field("avoidance.firefly.alpha0", f.alpha0, "eq. (20): alpha at the first iteration");
+  d.field("avoidance.firefly.alpha_decay", f.alpha_decay, "eq. (20): rho, alpha's decay per iteration");
+  d.field("avoidance.firefly.random_step_fraction", f.random_step_fraction,
+          "eq. (20): random step as a fraction of (y_max - y_min) (prototype 0.2)");
+  d.field("avoidance.firefly.beta0", f.beta0, "eq. (20): beta_0, attractiveness");
+  d.field("avoidance.firefly.gamma_per_m2", f.gamma_per_m2, "eq. (20): gamma [1/m^2]");
+  d.field("avoidance.firefly.init_jitter_fraction", f.init_jitter_fraction,
+          "initial positions: even spread with this fraction of jitter");
+  d.field("avoidance.firefly.vehicle_width_m", f.vehicle_width_m, "eq. (17): W_v [m]");
+  d.field("avoidance.firefly.safety_margin_m", f.safety_margin_m, "eq. (17): M_s [m]");
+  d.field("avoidance.firefly.max_inclination", f.max_inclination,
+          "eq. (18): theta_max, largest |y| / R_pipe");
+  d.field("avoidance.firefly.tilt_weight", f.tilt_weight,
+          "eq. (19): w_tilt at the centre (grows towards the limit: the soft barrier)");
+  d.field("avoidance.firefly.centre_weight_per_m", f.centre_weight_per_m,
+          "eq. (19): w_center [1/m]");
+  d.field("avoidance.firefly.negative_clearance_factor", f.negative_clearance_factor,
+          "eq. (19): d_obstacle is multiplied by this when negative (prototype 5)");
+  d.field("avoidance.firefly.convergence_tolerance", f.convergence_tolerance,
+          "Alg. 2 stops when the best brightness is this close to eq. (19)'s maximum");
+  d.field("avoidance.firefly.seed", f.seed, "random seed (the same input plans the same path)");
+  AvoidanceSmoothingParams& s = p.smoothing;
+  d.field("avoidance.smoothing.blend_radius_points", s.blend_radius_points,
+          "neighbours blended towards an avoided stretch's offset");
+  d.field("avoidance.smoothing.savitzky_golay", s.savitzky_golay,
+          "apply the 5-point Savitzky-Golay kernel (-3, 12, 17, 12, -3)/35");
+  d.field("avoidance.smoothing.fade_points", s.fade_points,
+          "the smoothing fades out over this many points after the checked range");
+  d.field("avoidance.vehicle_length_m", p.vehicle_length_m,
+          "the path holds an offset this long around an obstacle (with the margin) [m]");
+  d.field("avoidance.along_margin_m", p.along_margin_m, "margin along the path [m]");
+  d.field("avoidance.cluster_merge_gap_m", p.cluster_merge_gap_m,
+          "obstacles closer than this along the path are passed at one offset [m]");
+  d.field("avoidance.max_rounds", p.max_rounds,
+          "solve-smooth-check rounds before an obstacle counts as impassable");
+}
+
+void declare_pose_correction(core::ParameterDeclaration& d, PoseCorrectionParams& p) {
+  d.field("pose_correction.yaw_shrink", p.yaw_shrink, "eq. (21): f_shrink for the yaw");
+  d.field("pose_correction.roll_shrink", p.roll_shrink, "eq. (21): f_shrink for the roll");
+}
+
+void declare_path_pruning(core::ParameterDeclaration& d, PathPruningParams& p) {
+  d.field("path_pruning.collinear_tolerance_m", p.collinear_tolerance_m,
+          "points this close to the pruned path are removed [m]");
+}
+
+void declare_step_loss(core::ParameterDeclaration& d, StepLossParams& p) {
+  d.field("step_loss.shrink_threshold_m", p.shrink_threshold_m,
+          "a frame-over-frame change of the view's reach counts above this [m]");
+  d.field("step_loss.min_shrink_frames", p.min_shrink_frames,
+          "fewest shrinking frames before a collapse stops");
+  d.field("step_loss.collapse_threshold_m", p.collapse_threshold_m,
+          "accumulated shrink that stops (prototype: 40 + ln 10) [m]");
+  d.field("step_loss.min_reach_m", p.min_reach_m, "a reach under this stops at once; 0: off [m]");
+  d.field("step_loss.resume_reach_m", p.resume_reach_m, "a stop clears at this reach ... [m]");
+  d.field("step_loss.resume_frames", p.resume_frames, "... held for this many frames");
+}
+
 }  // namespace
 
 void declare_ugv_planner_params(core::ParameterDeclaration& d, UgvPlannerParams& params) {
@@ -176,6 +239,10 @@ void declare_ugv_planner_params(core::ParameterDeclaration& d, UgvPlannerParams&
   declare_outliers(d, params.outliers);
   declare_floor_projection(d, params.floor_projection);
   declare_obstacles(d, params.obstacles);
+  declare_avoidance(d, params.avoidance);
+  declare_pose_correction(d, params.pose_correction);
+  declare_path_pruning(d, params.path_pruning);
+  declare_step_loss(d, params.step_loss);
 }
 
 UgvPlannerParams load_ugv_planner_params(const std::string& yaml_path) {

@@ -22,7 +22,8 @@ class ParameterDeclaration;
 namespace flisp::ugv {
 
 /// Declares every field of `params` under "<group>.<field>" (group = input,
-/// attitude, binning, fit, outliers, floor_projection, obstacles) for
+/// attitude, binning, fit, outliers, floor_projection, obstacles, avoidance (with
+/// its subgroups firefly and smoothing), pose_correction, path_pruning, step_loss) for
 /// core::read_parameters; validate() is left to the caller.
 void declare_ugv_planner_params(core::ParameterDeclaration& d, UgvPlannerParams& params);
 
