@@ -32,6 +32,36 @@ double unit_random(std::uint64_t seed, std::uint64_t n) {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
+// exp(-x) for x >= 0 from a table with linear interpolation: eq. (20)'s attraction
+// beta0 exp(-gamma r^2) is evaluated for every move (up to N^2 T = 200 000 per
+// cluster), and glibc's exp was half of Algorithm 2's time. Relative error below
+// 1e-5 (the interpolation error (dx)^2 / 8 with dx = kMaxX / kSize); beyond kMaxX
+// (e^-32 ~ 1e-14) the attraction is 0.
+class NegativeExp {
+ public:
+  NegativeExp() {
+    for (std::size_t k = 0; k <= kSize; ++k) table_[k] = std::exp(-static_cast<double>(k) * kStep);
+  }
+  double operator()(double x) const {
+    if (!(x < kMaxX)) return 0.0;
+    const double u = x * (1.0 / kStep);
+    const auto k = static_cast<std::size_t>(u);
+    const double f = u - static_cast<double>(k);
+    return table_[k] + f * (table_[k + 1] - table_[k]);
+  }
+
+ private:
+  static constexpr std::size_t kSize = 8192;
+  static constexpr double kMaxX = 32.0;
+  static constexpr double kStep = kMaxX / kSize;
+  std::array<double, kSize + 1> table_{};
+};
+
+const NegativeExp& negative_exp() {
+  static const NegativeExp table;
+  return table;
+}
+
 }  // namespace
 
 std::string FireflyParams::validate() const {
@@ -277,6 +307,7 @@ FireflyResult run_firefly(const LateralCost& cost, const FireflyParams& params) 
   const double span = hi - lo;  // y_max - y_min of eq. (20)
   const double step = params.random_step_fraction * span;
   const std::uint64_t seed = params.seed;
+  const NegativeExp& exp_neg = negative_exp();
   const LateralOptimum maximum = cost.global_maximum();
   result.maximum_brightness = maximum.brightness;
   const double good_enough = maximum.brightness - params.convergence_tolerance;
@@ -337,7 +368,7 @@ FireflyResult run_firefly(const LateralCost& cost, const FireflyParams& params) 
           const auto j = static_cast<std::size_t>(__builtin_ctzll(mask[k]));
           mask[k] &= mask[k] - 1;
           const double r = start[j] - yi[k];
-          const double attraction = params.beta0 * std::exp(-params.gamma_per_m2 * r * r);
+          const double attraction = params.beta0 * exp_neg(params.gamma_per_m2 * r * r);
           const double u = unit_random(seed, base + (i0 + k) * n + j) - 0.5;
           // Eq. (20), then eq. (17)-(18): clamp to [y_min, y_max] within the inclination limit.
           yi[k] = std::clamp(yi[k] + attraction * r + alpha * u * step, lo, hi);
