@@ -5,3 +5,4 @@
 file(GLOB ugv_planner_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 flisp_library(flisp_ugv_planner SOURCES ${ugv_planner_sources} LIBS Eigen3::Eigen)
 add_subdirectory(config)
+add_subdirectory(component)
