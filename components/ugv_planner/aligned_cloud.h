@@ -52,6 +52,7 @@ struct AlignedPoints {
 struct AlignedCloud {
   AlignedPoints low;   ///< floor and obstacles (stages 6-8)
   AlignedPoints band;  ///< boundary candidates (stage 2)
+  AlignedPoints near;  ///< the low points near the path (select_near_path)
 };
 
 /// Fills `out` from the points of `cloud` whose range is within
@@ -61,5 +62,16 @@ struct AlignedCloud {
 void make_aligned_cloud(const CloudView& cloud, const Eigen::Quaterniond& aligned_from_lidar,
                         const AlignedRegion& region, const InputCheckParams& limits,
                         AlignedCloud& out);
+
+/// Fills `out` with the points of `from` whose lateral distance from the 2D path
+/// (aligned x, y; x strictly increasing) is at most half_width_m: the floor band of
+/// stage 6 and the corridor of stage 7 are a metre or so wide, while the low points
+/// span the whole floor and the lower walls. The test is conservative: a point is
+/// kept when |y - y_path| <= half_width_m / cos(heading) for the path's extreme y
+/// and steepest heading over the 1 m cell of x it falls in (and its neighbours), so
+/// no point within half_width_m of the path, measured perpendicular to it, is lost.
+/// Points beyond the path's ends are compared with its end cells. O(points).
+void select_near_path(const AlignedPoints& from, const std::vector<Eigen::Vector2d>& path,
+                      double half_width_m, AlignedPoints& out);
 
 }  // namespace flisp::ugv

@@ -27,6 +27,9 @@ namespace {
 constexpr double kCeilingMarginM = 0.5;
 // Points more than this behind the LiDAR are not kept: the path starts ahead of it.
 constexpr float kBehindMarginM = 0.5f;
+// Added to the near-path selection's half-width (float rounding, the floor
+// profile's bucket edges).
+constexpr double kNearPathMarginM = 0.3;
 
 // How far ahead the scan itself shows the tunnel (stage 10's input): the farthest
 // bin with a measured (not inferred) boundary point, or observed floor station,
@@ -69,6 +72,23 @@ std::vector<Eigen::Vector3d> pose_corrected(const std::vector<Eigen::Vector3d>& 
   aligned.reserve(corrected.path_m.size());
   for (const Eigen::Vector3d& p : corrected.path_m) aligned.push_back(attitude.aligned_from_lidar * p);
   return aligned;
+}
+
+// How far pose correction (eq. 21-24) can move a point of the path sideways: it
+// turns point i about point 0 by at most (|psi_i| + |phi_i|), eq. (23), so by at
+// most that times |p_i - p_0| (plus 10 % for the height the 2D path lacks).
+double pose_correction_shift_bound_m(const std::vector<Eigen::Vector2d>& path,
+                                     const AttitudeEstimate& attitude,
+                                     const PoseCorrectionParams& params) {
+  if (path.size() < 2) return 0.0;
+  const double yaw = std::abs(params.yaw_shrink * attitude.yaw.yaw_rad);
+  const double roll = std::abs(params.roll_shrink * attitude.roll_pitch.roll_rad);
+  const std::size_t n_t = transition_point_count(path.size(), yaw);
+  double bound = 0.0;
+  for (std::size_t i = 1; i < n_t && i < path.size(); ++i) {
+    bound = std::max(bound, transition_angle_rad(yaw + roll, i, n_t) * (path[i] - path[0]).norm());
+  }
+  return 1.1 * bound;
 }
 
 // Stage 8's view of the cross-section at the vehicle: R_pipe, how deep the floor
@@ -212,10 +232,22 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   }
   plan.outliers_corrected = corrected.corrected.size();
 
+  // Stages 6-7 look at most a corridor's width beside the path (stage 8, which
+  // looks wider, reads all low points).
+  {
+    ScopedStageTimer timer(plan.timings, "near_path");
+    const double half_width =
+        std::max(params.floor_projection.band_half_width_m, params.obstacles.lateral_half_width_m) +
+        pose_correction_shift_bound_m(corrected.path, attitude, params.pose_correction) +
+        kNearPathMarginM;
+    select_near_path(workspace.aligned.low, corrected.path, half_width, workspace.aligned.near);
+  }
+  const CloudView near = workspace.aligned.near.view();
+
   std::vector<Eigen::Vector3d> floor_path;  // stage 6, in the aligned frame
   {
     ScopedStageTimer timer(plan.timings, "floor");
-    const FloorProfile profile = project_path_onto_floor(low, identity, corrected.path,
+    const FloorProfile profile = project_path_onto_floor(near, identity, corrected.path,
                                                          params.floor_projection, params.input);
     plan.floor = profile.status;
     plan.view_reach_m = view_reach_m(boundaries, profile);
@@ -241,7 +273,7 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   ObstacleDetection obstacles;
   {
     ScopedStageTimer timer(plan.timings, "obstacles");
-    obstacles = detect_obstacles(low, drive_path, params.obstacles, Eigen::Vector3d::UnitZ());
+    obstacles = detect_obstacles(near, drive_path, params.obstacles, Eigen::Vector3d::UnitZ());
   }
   plan.obstacle_points = obstacles.points.size();
 

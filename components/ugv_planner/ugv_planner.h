@@ -71,7 +71,7 @@ struct UgvPlan {
   /// boundaries or floor.
   double view_reach_m = 0.0;
   /// Per stage ("input", "attitude", "align", "binning", "curvature_fit", "centreline",
-  /// "outliers", "floor", "pose_correction", "obstacles", "avoidance" (only when
+  /// "outliers", "near_path", "floor", "pose_correction", "obstacles", "avoidance" (only when
   /// something blocks the corridor), "pruning") and "total", in milliseconds.
   StageTimings timings;
 };

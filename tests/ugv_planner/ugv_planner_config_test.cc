@@ -50,14 +50,14 @@ TEST_CASE("every stage's group is read", "[config]") {
       "fit: {curve_degree: 3}\n"
       "outliers: {sigma_outlier_m: 0.7}\n"
       "floor_projection: {station_spacing_m: 0.25}\n"
-      "obstacles: {lateral_half_width_m: 0.5}\n");
+      "obstacles: {lateral_half_width_m: 1.1}\n");
   CHECK(p.input.min_valid_points == 900u);
   CHECK(p.attitude.tunnel_diameter_m == 13.0);
   CHECK(p.binning.horizon_m == 60.0);
   CHECK(p.fit.curve_degree == 3);
   CHECK(p.outliers.sigma_outlier_m == 0.7);
   CHECK(p.floor_projection.station_spacing_m == 0.25);
-  CHECK(p.obstacles.lateral_half_width_m == 0.5);
+  CHECK(p.obstacles.lateral_half_width_m == 1.1);
 }
 
 TEST_CASE("range problems name the field and where it was written", "[config]") {
