@@ -172,4 +172,28 @@ FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter
   return fit;
 }
 
+FittedBoundaries straight_boundaries(const BoundaryBins& bins, double axis_y_m, double radius_m,
+                                     const CurvatureFitParams& params) {
+  FittedBoundaries fit;
+  fit.shape = SegmentShape::straight;
+  for (std::size_t j = 0; j < bins.size() && bins.bin_centre_x_m(j) <= params.path_horizon_m; ++j) {
+    const double x = bins.bin_centre_x_m(j);
+    fit.left.emplace_back(x, axis_y_m + radius_m);
+    fit.right.emplace_back(x, axis_y_m - radius_m);
+    fit.left_measured.push_back(bins.left[j].valid);
+    fit.right_measured.push_back(bins.right[j].valid);
+  }
+  if (fit.left.empty()) {
+    fit.reason = "no bin lies within the path horizon";
+    return fit;
+  }
+  fit.mean_separation_m = 2.0 * radius_m;
+  std::ostringstream warning;
+  warning << "the tunnel boundaries ahead are not in view; the path follows the axis of the "
+             "walls beside the vehicle, straight";
+  fit.warning = warning.str();
+  fit.valid = true;
+  return fit;
+}
+
 }  // namespace flisp::ugv

@@ -77,6 +77,14 @@ struct FittedBoundaries {
   std::vector<bool> right_measured;
   double mean_separation_m = 0.0;  ///< mean of left.y - right.y
 };
+/// The fallback when fit_boundaries() finds too few boundary points ahead (a sluice
+/// gate hides the band at the axis height beyond it; silt or a blockage ahead):
+/// both boundaries straight along the aligned x at axis_y_m +- radius_m, the walls
+/// beside the vehicle from stage 1, one point per bin to the horizon. The points
+/// are marked measured where the bin has a boundary point. Valid, with a warning.
+FittedBoundaries straight_boundaries(const BoundaryBins& bins, double axis_y_m, double radius_m,
+                                     const CurvatureFitParams& params);
+
 FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter_m,
                                 const CurvatureFitParams& params);
 

@@ -211,12 +211,23 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   }
 
   FittedBoundaries boundaries;
+  bool straight_fallback = false;
   {
     ScopedStageTimer timer(plan.timings, "curvature_fit");
     boundaries = fit_boundaries(bins, attitude.tunnel_diameter_m, params.fit);
   }
+  if (!boundaries.valid) {
+    // Too few boundary points ahead (a gate hides the band beyond it): follow the
+    // walls beside the vehicle. Stages 7-8 still check every metre of it, and the
+    // step-loss stop watches how far the floor is seen.
+    straight_fallback = true;
+    const std::string why = boundaries.reason;
+    boundaries = straight_boundaries(bins, section.centre_y_m, 0.5 * attitude.tunnel_diameter_m,
+                                     params.fit);
+    if (!boundaries.valid) return finish(PlanStatus::stopped, why);
+    boundaries.warning = why + "; " + boundaries.warning;
+  }
   plan.shape = boundaries.shape;
-  if (!boundaries.valid) return finish(PlanStatus::stopped, boundaries.reason);
   if (!boundaries.warning.empty()) warnings.push_back(boundaries.warning);
 
   std::vector<Eigen::Vector2d> initial;
@@ -262,6 +273,26 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
       floor_path.reserve(corrected.path.size());
       for (const Eigen::Vector2d& p : corrected.path) floor_path.emplace_back(p.x(), p.y(), invert_z);
     }
+  }
+
+  if (straight_fallback) {
+    // Without boundaries ahead the path rests on the walls beside the vehicle only:
+    // it ends half a vehicle and a margin short of the farthest floor or boundary
+    // seen (a closed gate or a blockage lies just beyond), and where that leaves
+    // less than step_loss.min_reach_m there is nothing to plan.
+    const double end_x = plan.view_reach_m - params.avoidance.reach_m();
+    std::size_t keep = 0;
+    while (keep < floor_path.size() && floor_path[keep].x() <= end_x) ++keep;
+    if (keep < 2 || floor_path[keep - 1].x() < params.step_loss.min_reach_m) {
+      std::ostringstream out;
+      out << "no tunnel boundaries ahead, and floor is seen only " << plan.view_reach_m
+          << " m ahead (step_loss.min_reach_m = " << params.step_loss.min_reach_m << " m)";
+      return finish(PlanStatus::stopped, out.str());
+    }
+    floor_path.resize(keep);
+    std::ostringstream out;
+    out << "the path ends where the view does, " << floor_path.back().x() << " m ahead";
+    warnings.push_back(out.str());
   }
 
   std::vector<Eigen::Vector3d> drive_path;  // the path to drive, aligned frame

@@ -38,6 +38,18 @@ class Scene {
                                                             : std::max(radial, vertical);
       d = std::min(d, outside);
     }
+    for (const Gate& gate : spec_.gates) {
+      // The wall is the slab minus the opening: max of the slab's bound and the
+      // opening's negated bound (a lower bound of the distance: safe to trace).
+      const double slab = std::abs(p.x() - gate.x_m) - 0.5 * gate.thickness_m;
+      const double floor = floor_height_m(spec_, 0.0);
+      const double opening =
+          gate.opening_width_m <= 0.0
+              ? -std::numeric_limits<double>::infinity()
+              : std::max(std::abs(p.y()) - 0.5 * gate.opening_width_m,
+                         std::max(floor - p.z(), p.z() - (floor + gate.opening_height_m)));
+      d = std::min(d, gate.opening_width_m <= 0.0 ? slab : std::max(slab, -opening));
+    }
     return d;
   }
 

@@ -37,6 +37,17 @@ struct FloorHole {
   double y_max_m = 0.0;
 };
 
+/// A sluice gate: a wall across the straight part of the tunnel, x_m ahead in world
+/// x, thickness_m thick, with a rectangular opening centred on the axis,
+/// opening_width_m wide and opening_height_m high above the floor at the axis (a
+/// zero width closes the tunnel).
+struct Gate {
+  double x_m = 20.0;
+  double thickness_m = 0.4;
+  double opening_width_m = 4.0;
+  double opening_height_m = 3.5;
+};
+
 struct TunnelScanSpec {
   // Tunnel.
   double radius_m = 6.5;
@@ -46,6 +57,7 @@ struct TunnelScanSpec {
   bool curve_left = true;
   std::vector<Person> people;
   std::vector<FloorHole> holes;
+  std::vector<Gate> gates;
   // LiDAR pose.
   double lateral_offset_m = 0.0;  ///< + left of the axis
   double sensor_height_m = 1.2;   ///< above the floor below it

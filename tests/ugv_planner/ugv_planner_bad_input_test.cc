@@ -137,8 +137,20 @@ TEST_CASE("no tunnel to plan in", "[planner][bad_input]") {
     TunnelScanSpec spec;
     spec.max_range_m = 10.0;
     const TunnelScan scan = make_tunnel_scan(spec);
-    check_refused(plan(scan.view(), scan.specific_force_mps2(), UgvPlannerParams{}),
-                  PlanStatus::stopped, "no tunnel boundaries ahead");
+    // The walls beside the vehicle give the direction; the path goes no farther
+    // than the floor is seen, and says so.
+    const UgvPlan p = plan(scan.view(), scan.specific_force_mps2(), UgvPlannerParams{});
+    CHECK(p.status == PlanStatus::degraded);
+    CHECK_THAT(p.reason, Catch::Contains("no tunnel boundaries ahead") &&
+                             Catch::Contains("the path ends where the view does"));
+    REQUIRE(!p.path_m.empty());
+    CHECK(p.path_m.back().x() <= 10.5);
+    SECTION("at 4 m range there is not even floor: stopped") {
+      spec.max_range_m = 4.0;
+      const TunnelScan blind = make_tunnel_scan(spec);
+      check_refused(plan(blind.view(), blind.specific_force_mps2(), UgvPlannerParams{}),
+                    PlanStatus::stopped, "");
+    }
   }
   SECTION("seeded random points in a box") {
     std::mt19937 random(3);

@@ -419,4 +419,41 @@ TEST_CASE("UgvPlanner: the step-loss stop (stage 10) watches the view's reach fr
   CHECK(run(full_view).status == PlanStatus::ok);
 }
 
+TEST_CASE("a sluice gate: through a wide opening, stopped by a narrow or closed one",
+          "[planner]") {
+  SECTION("a 4 m x 3.5 m opening: the path goes through it, on the axis") {
+    TunnelScanSpec spec;
+    spec.gates.push_back({20.0, 0.4, 4.0, 3.5});
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO(p.reason);
+    REQUIRE(!p.path_m.empty());
+    CHECK(p.path_m.back().x() > 30.0);  // as far as the floor is seen through the opening
+    CHECK(p.avoided.empty());
+    CHECK(error_of(spec, scan, p).lateral_m < 0.3);
+    // The floor beyond the opening is seen: the view reaches past the gate.
+    CHECK(p.view_reach_m > 22.0);
+  }
+  SECTION("a 1.2 m opening is narrower than the vehicle and its margins") {
+    TunnelScanSpec spec;
+    spec.gates.push_back({20.0, 0.4, 1.2, 3.5});
+    const UgvPlan p = plan_on(make_tunnel_scan(spec));
+    CHECK(p.status == PlanStatus::stopped);
+    CHECK_THAT(p.reason, Catch::StartsWith("blocked: "));
+  }
+  SECTION("a closed gate: the path ends short of it; close to it, stopped") {
+    TunnelScanSpec spec;
+    spec.gates.push_back({15.0, 0.4, 0.0, 0.0});
+    const UgvPlan far = plan_on(make_tunnel_scan(spec));
+    INFO(far.reason);
+    CHECK(far.status == PlanStatus::degraded);
+    REQUIRE(!far.path_m.empty());
+    CHECK(far.path_m.back().x() <= 14.8 - 0.9 + 1e-6);  // half a vehicle + margin short
+    spec.gates.front().x_m = 5.0;
+    const UgvPlan near = plan_on(make_tunnel_scan(spec));
+    CHECK(near.status == PlanStatus::stopped);
+    CHECK(near.path_m.empty());
+  }
+}
+
 }  // namespace flisp::ugv
