@@ -171,7 +171,9 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
     if (!std::isfinite(p.squaredNorm())) return;
     const Eigen::Vector3f level = rotation * p;
     if (std::abs(level.x()) > half_length) return;
-    const float horizontal = std::hypot(level.x(), level.y());
+    // sqrt, not hypot: hypotf's overflow care costs ~20 ns a call here, and
+    // coordinates in metres cannot overflow a float square.
+    const float horizontal = std::sqrt(level.x() * level.x() + level.y() * level.y());
     if (horizontal < kMinCropHorizontalRangeM) return;
     if (level.z() < tan_min_elevation * horizontal) return;
     crop.points_level.push_back(level);
