@@ -2,21 +2,16 @@
 
 #include <algorithm>
 #include <limits>
-#include <sstream>
+
+#include "components/ugv_planner/param_check.h"
 
 namespace flisp::ugv {
 
 std::string AvoidanceSmoothingParams::validate() const {
-  std::ostringstream out;
-  if (blend_radius_points > 50) {
-    out << "smoothing.blend_radius_points = " << blend_radius_points << " is outside [0, 50]";
-    return out.str();
-  }
-  if (fade_points > 1000) {
-    out << "smoothing.fade_points = " << fade_points << " is outside [0, 1000]";
-    return out.str();
-  }
-  return "";
+  ParamCheck check("smoothing");
+  check.count("blend_radius_points", blend_radius_points, 0, 50);
+  check.count("fade_points", fade_points, 0, 1000);
+  return check.message();
 }
 
 std::vector<double> blend_offsets(std::size_t n, const std::vector<PinnedStretch>& pins,

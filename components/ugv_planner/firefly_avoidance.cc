@@ -5,7 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <sstream>
+
+#include "components/ugv_planner/param_check.h"
 
 namespace flisp::ugv {
 
@@ -14,12 +15,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxFireflies = 64;  // brighter-than sets are 64-bit masks
 constexpr std::size_t kLanes = 4;          // update chains interleaved
-
-std::string out_of_range(const char* field, double value, const char* interval, const char* unit) {
-  std::ostringstream out;
-  out << "firefly." << field << " = " << value << " is outside " << interval << unit;
-  return out.str();
-}
 
 // The n-th output of SplitMix64 seeded with `seed` (Steele, Lea, Flood 2014), computed
 // directly from n: a counter-based generator, so a move's random number does not depend
@@ -65,42 +60,24 @@ const NegativeExp& negative_exp() {
 }  // namespace
 
 std::string FireflyParams::validate() const {
-  const FireflyParams& p = *this;
-  if (p.fireflies < 2 || p.fireflies > kMaxFireflies) {
-    std::ostringstream out;
-    out << "firefly.fireflies = " << p.fireflies << " is outside [2, " << kMaxFireflies << "]";
-    return out.str();
-  }
-  if (p.iterations < 1 || p.iterations > 100000) {
-    std::ostringstream out;
-    out << "firefly.iterations = " << p.iterations << " is outside [1, 100000]";
-    return out.str();
-  }
-  if (!(p.alpha0 >= 0.0 && p.alpha0 <= 10.0)) return out_of_range("alpha0", p.alpha0, "[0, 10]", "");
-  if (!(p.alpha_decay > 0.0 && p.alpha_decay <= 1.0))
-    return out_of_range("alpha_decay", p.alpha_decay, "(0, 1]", "");
-  if (!(p.random_step_fraction >= 0.0 && p.random_step_fraction <= 10.0))
-    return out_of_range("random_step_fraction", p.random_step_fraction, "[0, 10]", "");
-  if (!(p.beta0 > 0.0 && p.beta0 <= 100.0)) return out_of_range("beta0", p.beta0, "(0, 100]", "");
-  if (!(p.gamma_per_m2 >= 0.0 && p.gamma_per_m2 <= 1000.0))
-    return out_of_range("gamma_per_m2", p.gamma_per_m2, "[0, 1000]", " 1/m^2");
-  if (!(p.init_jitter_fraction >= 0.0 && p.init_jitter_fraction <= 1.0))
-    return out_of_range("init_jitter_fraction", p.init_jitter_fraction, "[0, 1]", "");
-  if (!(p.vehicle_width_m > 0.0 && p.vehicle_width_m <= 20.0))
-    return out_of_range("vehicle_width_m", p.vehicle_width_m, "(0, 20]", " m");
-  if (!(p.safety_margin_m >= 0.0 && p.safety_margin_m <= 10.0))
-    return out_of_range("safety_margin_m", p.safety_margin_m, "[0, 10]", " m");
-  if (!(p.max_inclination > 0.0 && p.max_inclination <= 1.0))
-    return out_of_range("max_inclination", p.max_inclination, "(0, 1]", "");
-  if (!(p.tilt_weight >= 0.0 && p.tilt_weight <= 1000.0))
-    return out_of_range("tilt_weight", p.tilt_weight, "[0, 1000]", "");
-  if (!(p.centre_weight_per_m >= 0.0 && p.centre_weight_per_m <= 1000.0))
-    return out_of_range("centre_weight_per_m", p.centre_weight_per_m, "[0, 1000]", " 1/m");
-  if (!(p.negative_clearance_factor >= 1.0 && p.negative_clearance_factor <= 1000.0))
-    return out_of_range("negative_clearance_factor", p.negative_clearance_factor, "[1, 1000]", "");
-  if (!(p.convergence_tolerance >= 0.0 && p.convergence_tolerance <= 10.0))
-    return out_of_range("convergence_tolerance", p.convergence_tolerance, "[0, 10]", "");
-  return "";
+  constexpr ParamCheck::LowEnd open = ParamCheck::open_low;
+  ParamCheck check("firefly");
+  check.count("fireflies", fireflies, 2, kMaxFireflies);
+  check.count("iterations", iterations, 1, 100000);
+  check.range("alpha0", alpha0, 0.0, 10.0);
+  check.range("alpha_decay", alpha_decay, 0.0, 1.0, "", open);
+  check.range("random_step_fraction", random_step_fraction, 0.0, 10.0);
+  check.range("beta0", beta0, 0.0, 100.0, "", open);
+  check.range("gamma_per_m2", gamma_per_m2, 0.0, 1000.0, "1/m^2");
+  check.range("init_jitter_fraction", init_jitter_fraction, 0.0, 1.0);
+  check.range("vehicle_width_m", vehicle_width_m, 0.0, 20.0, "m", open);
+  check.range("safety_margin_m", safety_margin_m, 0.0, 10.0, "m");
+  check.range("max_inclination", max_inclination, 0.0, 1.0, "", open);
+  check.range("tilt_weight", tilt_weight, 0.0, 1000.0);
+  check.range("centre_weight_per_m", centre_weight_per_m, 0.0, 1000.0, "1/m");
+  check.range("negative_clearance_factor", negative_clearance_factor, 1.0, 1000.0);
+  check.range("convergence_tolerance", convergence_tolerance, 0.0, 10.0);
+  return check.message();
 }
 
 const char* to_string(FireflyStop stop) {

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <utility>
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
@@ -16,31 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMinPathDxM = 1e-6;
 constexpr double kUnitQuaternionTolerance = 1e-6;
-
-// "" or "floor_projection.<field> = <value> is outside <range> <unit>".
-class RangeCheck {
- public:
-  void in(const char* field, double value, double lo, double hi, bool open_low, const char* unit) {
-    if (!message_.empty()) return;
-    const bool ok = std::isfinite(value) && (open_low ? value > lo : value >= lo) && value <= hi;
-    if (ok) return;
-    std::ostringstream out;
-    out << "floor_projection." << field << " = " << value << " is outside "
-        << (open_low ? "(" : "[") << lo << ", " << hi << "]" << (*unit ? " " : "") << unit;
-    message_ = out.str();
-  }
-  void count(const char* field, std::size_t value, std::size_t lo, std::size_t hi) {
-    if (!message_.empty() || (value >= lo && value <= hi)) return;
-    std::ostringstream out;
-    out << "floor_projection." << field << " = " << value << " is outside [" << lo << ", " << hi
-        << "]";
-    message_ = out.str();
-  }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string message_;
-};
 
 // One station's measurement: the floor-layer mean z at along-path position
 // (index + fraction) * spacing, i.e. between stations index and index + 1.
@@ -169,26 +146,27 @@ std::string path_problem(const std::vector<Eigen::Vector2d>& path) {
 }  // namespace
 
 std::string FloorProjectionParams::validate() const {
-  RangeCheck check;
-  check.in("station_spacing_m", station_spacing_m, 0.0, 10.0, true, "m");
-  check.in("band_half_width_m", band_half_width_m, 0.0, 10.0, true, "m");
-  check.in("max_floor_height_m", max_floor_height_m, -100.0, 100.0, false, "m");
-  check.in("max_floor_grade", max_floor_grade, 0.0, 1.0, false, "");
-  check.in("low_quantile", low_quantile, 0.0, 1.0, false, "");
-  check.in("floor_layer_m", floor_layer_m, 0.0, 5.0, false, "m");
+  constexpr ParamCheck::LowEnd open = ParamCheck::open_low;
+  ParamCheck check("floor_projection");
+  check.range("station_spacing_m", station_spacing_m, 0.0, 10.0, "m", open);
+  check.range("band_half_width_m", band_half_width_m, 0.0, 10.0, "m", open);
+  check.range("max_floor_height_m", max_floor_height_m, -100.0, 100.0, "m");
+  check.range("max_floor_grade", max_floor_grade, 0.0, 1.0);
+  check.range("low_quantile", low_quantile, 0.0, 1.0);
+  check.range("floor_layer_m", floor_layer_m, 0.0, 5.0, "m");
   check.count("min_points_per_station", min_points_per_station, 1, 100000);
-  check.in("smoothing_length_m", smoothing_length_m, 0.0, 1000.0, true, "m");
-  check.in("smoothing_length_per_range", smoothing_length_per_range, 0.0, 10.0, false, "");
-  check.in("huber_threshold_m", huber_threshold_m, 0.0, 10.0, true, "m");
-  check.in("max_residual_above_m", max_residual_above_m, 0.0, 100.0, true, "m");
-  check.in("max_residual_below_m", max_residual_below_m, 0.0, 100.0, true, "m");
+  check.range("smoothing_length_m", smoothing_length_m, 0.0, 1000.0, "m", open);
+  check.range("smoothing_length_per_range", smoothing_length_per_range, 0.0, 10.0);
+  check.range("huber_threshold_m", huber_threshold_m, 0.0, 10.0, "m", open);
+  check.range("max_residual_above_m", max_residual_above_m, 0.0, 100.0, "m", open);
+  check.range("max_residual_below_m", max_residual_below_m, 0.0, 100.0, "m", open);
   check.count("max_iterations", max_iterations, 1, 1000);
-  check.in("convergence_m", convergence_m, 0.0, 1.0, true, "m");
+  check.range("convergence_m", convergence_m, 0.0, 1.0, "m", open);
   check.count("full_confidence_points", full_confidence_points, 1, 100000);
-  check.in("confidence_decay_length_m", confidence_decay_length_m, 0.0, 1000.0, true, "m");
+  check.range("confidence_decay_length_m", confidence_decay_length_m, 0.0, 1000.0, "m", open);
   check.count("min_observed_stations", min_observed_stations, 2, 100000);
-  check.in("min_observed_span_m", min_observed_span_m, 0.0, 1000.0, false, "m");
-  check.in("max_bridge_length_m", max_bridge_length_m, 0.0, 1000.0, true, "m");
+  check.range("min_observed_span_m", min_observed_span_m, 0.0, 1000.0, "m");
+  check.range("max_bridge_length_m", max_bridge_length_m, 0.0, 1000.0, "m", open);
   return check.message();
 }
 

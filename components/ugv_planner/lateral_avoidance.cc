@@ -5,6 +5,8 @@
 #include <sstream>
 #include <tuple>
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
@@ -112,25 +114,13 @@ std::string describe_cluster(const AvoidedCluster& c) {
 std::string LateralAvoidanceParams::validate() const {
   for (const std::string& part : {firefly.validate(), smoothing.validate(), gather.validate()})
     if (!part.empty()) return part;
-  std::ostringstream out;
-  if (!(vehicle_length_m > 0.0 && vehicle_length_m <= 50.0)) {
-    out << "avoidance.vehicle_length_m = " << vehicle_length_m << " is outside (0, 50] m";
-    return out.str();
-  }
-  if (!(along_margin_m >= 0.0 && along_margin_m <= 50.0)) {
-    out << "avoidance.along_margin_m = " << along_margin_m << " is outside [0, 50] m";
-    return out.str();
-  }
-  if (!(cluster_merge_gap_m >= 0.0 && cluster_merge_gap_m <= 1000.0)) {
-    out << "avoidance.cluster_merge_gap_m = " << cluster_merge_gap_m << " is outside [0, 1000] m";
-    return out.str();
-  }
-  if (min_points_to_block < 1) return "avoidance.min_points_to_block = 0 is outside [1, inf)";
-  if (max_rounds < 1 || max_rounds > 100) {
-    out << "avoidance.max_rounds = " << max_rounds << " is outside [1, 100]";
-    return out.str();
-  }
-  return "";
+  ParamCheck check("avoidance");
+  check.range("vehicle_length_m", vehicle_length_m, 0.0, 50.0, "m", ParamCheck::open_low);
+  check.range("along_margin_m", along_margin_m, 0.0, 50.0, "m");
+  check.range("cluster_merge_gap_m", cluster_merge_gap_m, 0.0, 1000.0, "m");
+  check.require(min_points_to_block >= 1, "avoidance.min_points_to_block = 0 is outside [1, inf)");
+  check.count("max_rounds", max_rounds, 1, 100);
+  return check.message();
 }
 
 const char* to_string(AvoidanceStatus status) {

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
+
+#include "components/ugv_planner/param_check.h"
 
 namespace flisp::ugv {
 
@@ -18,13 +19,6 @@ constexpr double kPaddingRelative = 1e-6;
 constexpr double kGridCell_m = 1.0;
 constexpr std::size_t kMaxGridCells = 4096;
 
-std::string out_of_range(const char* prefix, const char* field, double value,
-                         const std::string& interval, const char* unit) {
-  std::ostringstream out;
-  out << prefix << field << " = " << value << " is outside " << interval << unit;
-  return out.str();
-}
-
 struct Extent {
   double lo = kInf;
   double hi = -kInf;
@@ -37,16 +31,14 @@ struct Extent {
 }  // namespace
 
 std::string FloorCrossSection::validate() const {
-  const char* prefix = "cross_section.";
-  if (!(radius_m > 0.0 && radius_m <= 100.0))
-    return out_of_range(prefix, "radius_m", radius_m, "(0, 100]", " m");
-  if (!(floor_depth_m > 0.0 && floor_depth_m <= radius_m))
-    return out_of_range(prefix, "floor_depth_m", floor_depth_m,
-                        "(0, radius_m = " + std::to_string(radius_m) + "]", " m");
-  if (!(std::abs(path_offset_from_axis_m) < radius_m))
-    return out_of_range(prefix, "path_offset_from_axis_m", path_offset_from_axis_m,
-                        "(-radius_m, radius_m)", " m");
-  return "";
+  ParamCheck check("cross_section");
+  check.range("radius_m", radius_m, 0.0, 100.0, "m", ParamCheck::open_low);
+  // std::to_string ("6.500000"), not ParamCheck::number ("6.5") as elsewhere: kept as it was.
+  check.interval(floor_depth_m > 0.0 && floor_depth_m <= radius_m, "floor_depth_m", floor_depth_m,
+                 "(0, radius_m = " + std::to_string(radius_m) + "]", "m");
+  check.interval(std::abs(path_offset_from_axis_m) < radius_m, "path_offset_from_axis_m",
+                 path_offset_from_axis_m, "(-radius_m, radius_m)", "m");
+  return check.message();
 }
 
 double FloorCrossSection::floor_rise_m(double from_axis_m) const {
@@ -55,17 +47,12 @@ double FloorCrossSection::floor_rise_m(double from_axis_m) const {
 }
 
 std::string LateralGatherParams::validate() const {
-  const char* prefix = "avoidance.";
-  if (!(min_height_m >= -100.0 && min_height_m <= 100.0))
-    return out_of_range(prefix, "min_height_m", min_height_m, "[-100, 100]", " m");
-  if (!(max_height_m > min_height_m && max_height_m <= 100.0)) {
-    std::ostringstream interval;
-    interval << "(min_height_m = " << min_height_m << ", 100]";
-    return out_of_range(prefix, "max_height_m", max_height_m, interval.str(), " m");
-  }
-  if (!(min_point_range_m >= 0.0 && min_point_range_m <= 10.0))
-    return out_of_range(prefix, "min_point_range_m", min_point_range_m, "[0, 10]", " m");
-  return "";
+  ParamCheck check("avoidance");
+  check.range("min_height_m", min_height_m, -100.0, 100.0, "m");
+  check.interval(max_height_m > min_height_m && max_height_m <= 100.0, "max_height_m", max_height_m,
+                 "(min_height_m = " + ParamCheck::number(min_height_m) + ", 100]", "m");
+  check.range("min_point_range_m", min_point_range_m, 0.0, 10.0, "m");
+  return check.message();
 }
 
 std::size_t PathFrame::segment_at(double s_m) const {

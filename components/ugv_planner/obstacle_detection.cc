@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
@@ -17,12 +19,6 @@ constexpr double kPaddingAbsolute_m = 1e-3;
 constexpr double kPaddingRelative = 1e-6;
 // Shorter segments have no box.
 constexpr double kMinSegmentLength_m = 1e-9;
-
-std::string out_of_range(const char* field, double value, const char* interval, const char* unit) {
-  std::ostringstream out;
-  out << "obstacles." << field << " = " << value << " is outside " << interval << unit;
-  return out.str();
-}
 
 // Extent of a box along unit axis a: [lo, hi] of its points' a-coordinates.
 struct Extent {
@@ -47,31 +43,19 @@ Extent box_extent(const SegmentBox& box, const ObstacleDetectionParams& params,
 }  // namespace
 
 std::string ObstacleDetectionParams::validate() const {
-  const ObstacleDetectionParams& p = *this;
-  if (!(p.lateral_half_width_m > 0.0 && p.lateral_half_width_m <= 100.0))
-    return out_of_range("lateral_half_width_m", p.lateral_half_width_m, "(0, 100]", " m");
-  if (!(p.min_height_above_path_m >= -100.0 && p.min_height_above_path_m <= 100.0))
-    return out_of_range("min_height_above_path_m", p.min_height_above_path_m, "[-100, 100]", " m");
-  if (!(p.max_height_above_path_m > p.min_height_above_path_m &&
-        p.max_height_above_path_m <= 100.0)) {
-    std::ostringstream interval;
-    interval << "(min_height_above_path_m = " << p.min_height_above_path_m << ", 100]";
-    return out_of_range("max_height_above_path_m", p.max_height_above_path_m,
-                        interval.str().c_str(), " m");
-  }
-  if (!(p.checked_fraction > 0.0 && p.checked_fraction <= 1.0))
-    return out_of_range("checked_fraction", p.checked_fraction, "(0, 1]", "");
-  if (!(p.grid_cell_length_m >= 0.01 && p.grid_cell_length_m <= 1000.0))
-    return out_of_range("grid_cell_length_m", p.grid_cell_length_m, "[0.01, 1000]", " m");
-  if (p.max_grid_cells < 1 || p.max_grid_cells > 100000000) {
-    std::ostringstream out;
-    out << "obstacles.max_grid_cells = " << p.max_grid_cells << " is outside [1, 100000000]";
-    return out.str();
-  }
-  if (!(p.min_point_range_m >= 0.0 && p.min_point_range_m <= 10.0))
-    return out_of_range("min_point_range_m", p.min_point_range_m, "[0, 10]", " m");
-  if (p.min_points_to_block < 1) return "obstacles.min_points_to_block = 0 is outside [1, inf)";
-  return "";
+  ParamCheck check("obstacles");
+  check.range("lateral_half_width_m", lateral_half_width_m, 0.0, 100.0, "m", ParamCheck::open_low);
+  check.range("min_height_above_path_m", min_height_above_path_m, -100.0, 100.0, "m");
+  check.interval(
+      max_height_above_path_m > min_height_above_path_m && max_height_above_path_m <= 100.0,
+      "max_height_above_path_m", max_height_above_path_m,
+      "(min_height_above_path_m = " + ParamCheck::number(min_height_above_path_m) + ", 100]", "m");
+  check.range("checked_fraction", checked_fraction, 0.0, 1.0, "", ParamCheck::open_low);
+  check.range("grid_cell_length_m", grid_cell_length_m, 0.01, 1000.0, "m");
+  check.count("max_grid_cells", max_grid_cells, 1, 100000000);
+  check.range("min_point_range_m", min_point_range_m, 0.0, 10.0, "m");
+  check.require(min_points_to_block >= 1, "obstacles.min_points_to_block = 0 is outside [1, inf)");
+  return check.message();
 }
 
 SegmentBox segment_box(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,

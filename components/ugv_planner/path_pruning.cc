@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>  // cross()
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
@@ -99,13 +101,9 @@ bool near_segment(const Eigen::Vector3d& p_minus_a, const Eigen::Vector3d& e, do
 }  // namespace
 
 std::string PathPruningParams::validate() const {
-  if (!(collinear_tolerance_m >= 0.0 && collinear_tolerance_m <= 10.0)) {
-    std::ostringstream out;
-    out << "path_pruning.collinear_tolerance_m = " << collinear_tolerance_m
-        << " is outside [0, 10] m";
-    return out.str();
-  }
-  return "";
+  ParamCheck check("path_pruning");
+  check.range("collinear_tolerance_m", collinear_tolerance_m, 0.0, 10.0, "m");
+  return check.message();
 }
 
 PathPruning prune_collinear_points(const std::vector<Eigen::Vector3d>& path_m,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
@@ -11,12 +13,6 @@ namespace {
 // q_d must be a unit quaternion, and q_z(-yaw) q_d q_x(-roll) a pure turn about y
 // (the pitch), to this precision.
 constexpr double kQuaternionTolerance = 1e-6;
-
-std::string out_of_range(const char* field, double value, const char* interval) {
-  std::ostringstream out;
-  out << "pose_correction." << field << " = " << value << " is outside " << interval;
-  return out.str();
-}
 
 Eigen::Quaterniond about_z(double angle_rad) {
   return Eigen::Quaterniond(std::cos(0.5 * angle_rad), 0.0, 0.0, std::sin(0.5 * angle_rad));
@@ -58,11 +54,10 @@ std::string check_inputs(const std::vector<Eigen::Vector3d>& path, double roll_r
 }  // namespace
 
 std::string PoseCorrectionParams::validate() const {
-  if (!(yaw_shrink >= 0.0 && yaw_shrink <= 1.0))
-    return out_of_range("yaw_shrink", yaw_shrink, "[0, 1]");
-  if (!(roll_shrink >= 0.0 && roll_shrink <= 1.0))
-    return out_of_range("roll_shrink", roll_shrink, "[0, 1]");
-  return "";
+  ParamCheck check("pose_correction");
+  check.range("yaw_shrink", yaw_shrink, 0.0, 1.0);
+  check.range("roll_shrink", roll_shrink, 0.0, 1.0);
+  return check.message();
 }
 
 std::size_t transition_point_count(std::size_t n_total, double adjusted_yaw_rad) {

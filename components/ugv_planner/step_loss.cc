@@ -5,44 +5,27 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/ugv_planner/param_check.h"
+
 namespace flisp::ugv {
 
 namespace {
 
 constexpr std::size_t kMaxFrames = 1000000;
 
-std::string out_of_range(const char* field, double value, const std::string& interval,
-                         const char* unit) {
-  std::ostringstream out;
-  out << "step_loss." << field << " = " << value << " is outside " << interval << unit;
-  return out.str();
-}
-
-std::string frames_out_of_range(const char* field, std::size_t value) {
-  std::ostringstream out;
-  out << "step_loss." << field << " = " << value << " is outside [1, " << kMaxFrames << "]";
-  return out.str();
-}
-
 }  // namespace
 
 std::string StepLossParams::validate() const {
-  if (!(shrink_threshold_m >= 0.0 && shrink_threshold_m <= 100.0))
-    return out_of_range("shrink_threshold_m", shrink_threshold_m, "[0, 100]", " m");
-  if (min_shrink_frames < 1 || min_shrink_frames > kMaxFrames)
-    return frames_out_of_range("min_shrink_frames", min_shrink_frames);
-  if (!(collapse_threshold_m >= 0.0 && collapse_threshold_m <= 1000.0))
-    return out_of_range("collapse_threshold_m", collapse_threshold_m, "[0, 1000]", " m");
-  if (!(min_reach_m >= 0.0 && min_reach_m <= 1000.0))
-    return out_of_range("min_reach_m", min_reach_m, "[0, 1000]", " m");
-  if (!(resume_reach_m >= min_reach_m && resume_reach_m <= 1000.0)) {
-    std::ostringstream interval;
-    interval << "[min_reach_m = " << min_reach_m << ", 1000]";
-    return out_of_range("resume_reach_m", resume_reach_m, interval.str(), " m");
-  }
-  if (resume_frames < 1 || resume_frames > kMaxFrames)
-    return frames_out_of_range("resume_frames", resume_frames);
-  return "";
+  ParamCheck check("step_loss");
+  check.range("shrink_threshold_m", shrink_threshold_m, 0.0, 100.0, "m");
+  check.count("min_shrink_frames", min_shrink_frames, 1, kMaxFrames);
+  check.range("collapse_threshold_m", collapse_threshold_m, 0.0, 1000.0, "m");
+  check.range("min_reach_m", min_reach_m, 0.0, 1000.0, "m");
+  check.interval(resume_reach_m >= min_reach_m && resume_reach_m <= 1000.0, "resume_reach_m",
+                 resume_reach_m, "[min_reach_m = " + ParamCheck::number(min_reach_m) + ", 1000]",
+                 "m");
+  check.count("resume_frames", resume_frames, 1, kMaxFrames);
+  return check.message();
 }
 
 const char* to_string(StepLossCause cause) {
