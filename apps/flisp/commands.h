@@ -15,6 +15,7 @@ int launch_command(const Args& args);
 int topic_command(const Args& args);
 int bench_command(const Args& args);
 int component_command(const Args& args);
+int plan_command(const Args& args);
 
 /// Exit statuses shared by the subcommands.
 constexpr int kExitOk = 0;

@@ -20,7 +20,8 @@ const Subcommand kSubcommands[] = {
     {"launch", flisp::apps::launch_command, "start and supervise the processes of a deployment"},
     {"topic", flisp::apps::topic_command, "list, echo, hz, info: inspect live topics"},
     {"component", flisp::apps::component_command, "list, describe: registered component types"},
-    {"bench", flisp::apps::bench_command, "transport: framework benchmarks"},
+    {"bench", flisp::apps::bench_command, "transport, ugv: benchmarks"},
+    {"plan", flisp::apps::plan_command, "plan the UGV path on one LiDAR frame (PCD file)"},
 };
 
 void print_usage() {

@@ -2,5 +2,4 @@
 # output, so a deployment swaps one for the other), and a cloud monitor.
 flisp_component(flisp_demo_components
   SOURCES synthetic_cloud_source.cc pcd_cloud_source.cc cloud_monitor.cc
-  LIBS flisp_point_cloud_utils ${PCL_LIBRARIES})
-target_include_directories(flisp_demo_components SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  LIBS flisp_point_cloud_utils flisp_pcd_io)

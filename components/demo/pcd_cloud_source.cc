@@ -1,10 +1,9 @@
 // demo/pcd_cloud_source: publishes the cloud of a PCD file at a fixed rate, on
-// the same output as demo/synthetic_cloud_source, so config swaps them.
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
+// the same output as demo/synthetic_cloud_source, so config swaps them. The file
+// is read by components/pcd_io (any PCD encoding and field layout).
+#include <string>
 
-#include <cmath>
-
+#include "components/pcd_io/pcd_frame.h"
 #include "components/point_cloud_utils/point_cloud_fields.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -38,18 +37,24 @@ class PcdCloudSource : public core::Component {
 
  private:
   static msg::PointCloud load(const PcdCloudParams& p) {
-    pcl::PointCloud<pcl::PointXYZI> points;
-    if (pcl::io::loadPCDFile(p.file, points) != 0) {
-      throw core::ConfigError({}, "demo/pcd_cloud_source: cannot read PCD file '" + p.file + "'");
+    pcd::PcdFrame frame;
+    try {
+      frame = pcd::load_pcd_file(p.file);
+    } catch (const pcd::PcdError& error) {
+      throw core::ConfigError({}, std::string("demo/pcd_cloud_source: ") + error.what());
     }
-    msg::PointCloud cloud = cloud::make_xyzi_cloud(points.height, points.width);
-    for (uint32_t row = 0; row < points.height; ++row) {
-      for (uint32_t col = 0; col < points.width; ++col) {
-        const auto& pt = points[static_cast<std::size_t>(row) * points.width + col];
-        cloud::set_xyzi(cloud, row, col, pt.x, pt.y, pt.z, pt.intensity);
+    const auto rows = static_cast<uint32_t>(frame.rows);
+    const auto cols = static_cast<uint32_t>(frame.cols);
+    msg::PointCloud cloud = cloud::make_xyzi_cloud(rows, cols);
+    for (uint32_t row = 0; row < rows; ++row) {
+      for (uint32_t col = 0; col < cols; ++col) {
+        const std::size_t i = static_cast<std::size_t>(row) * cols + col;
+        const float intensity = frame.intensity.empty() ? 0.0f : frame.intensity[i];
+        cloud::set_xyzi(cloud, row, col, frame.xyz[3 * i], frame.xyz[3 * i + 1],
+                        frame.xyz[3 * i + 2], intensity);
       }
     }
-    cloud.is_dense(points.is_dense);
+    cloud.is_dense(frame.finite_points() == frame.size());
     cloud.header().frame_id(p.frame_id);
     return cloud;
   }

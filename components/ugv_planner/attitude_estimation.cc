@@ -167,6 +167,7 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
   const Eigen::Matrix3f rotation = level_from_lidar.toRotationMatrix().cast<float>();
   const float half_length = static_cast<float>(params.wall_crop_half_length_m);
   const float tan_min_elevation = static_cast<float>(std::tan(params.wall_crop_min_elevation_rad));
+  const auto max_wall_distance = static_cast<float>(params.tunnel_diameter_max_m);
   auto consider = [&](const Eigen::Vector3f& p, std::size_t index) {
     if (!std::isfinite(p.squaredNorm())) return;
     const Eigen::Vector3f level = rotation * p;
@@ -175,6 +176,10 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
     // coordinates in metres cannot overflow a float square.
     const float horizontal = std::sqrt(level.x() * level.x() + level.y() * level.y());
     if (horizontal < kMinCropHorizontalRangeM) return;
+    // The walls of the widest tunnel we accept lie within its diameter of the
+    // sensor; farther points (1e10 m from a corrupt file) would overflow the
+    // unorganized path's grid cells.
+    if (horizontal > max_wall_distance || std::abs(level.z()) > max_wall_distance) return;
     if (level.z() < tan_min_elevation * horizontal) return;
     crop.points_level.push_back(level);
     if (cloud.is_grid()) crop.grid_index.push_back(static_cast<std::uint32_t>(index));
