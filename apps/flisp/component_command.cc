@@ -1,5 +1,6 @@
 // flisp component list | describe TYPE: the component types built into flisp,
 // and for one type its ports, timers and parameters with defaults.
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -37,21 +38,37 @@ int describe_type(const std::string& type_name) {
     std::cout << "(with default parameters it does not load, so its ports are not known: "
               << error.what() << ")\n";
   }
+  // Columns as wide as the longest entry (at least the historic 22 / 10 / 20),
+  // so that a long name never runs into its type.
+  std::size_t name_width = 22;
+  std::size_t type_width = 10;
+  for (const core::ParameterDescription& p : context.parameters_described()) {
+    name_width = std::max(name_width, p.name.size() + 2);
+    type_width = std::max(type_width, p.type.size() + 1);
+  }
+  std::size_t port_width = 20;
+  for (const core::DeclaredPort& port : context.ports()) {
+    port_width = std::max(port_width, port.port.size() + 2);
+  }
+  for (const core::DeclaredTimer& timer : context.timers()) {
+    port_width = std::max(port_width, timer.name.size() + 2);
+  }
+  const auto width = [](std::size_t w) { return std::setw(static_cast<int>(w)); };
   if (!context.parameters_described().empty()) std::cout << "\nparameters:\n";
   for (const core::ParameterDescription& p : context.parameters_described()) {
-    std::cout << "  " << std::left << std::setw(22) << p.name << std::setw(10) << p.type
+    std::cout << "  " << std::left << width(name_width) << p.name << width(type_width) << p.type
               << " default " << (p.default_value.empty() ? "''" : p.default_value)
               << (p.constraint.empty() ? "" : ", " + p.constraint) << "\n      " << p.description
               << "\n";
   }
   std::cout << "\nports:\n";
   for (const core::DeclaredPort& port : context.ports()) {
-    std::cout << "  " << (port.is_input ? "input  " : "output ") << std::left << std::setw(20)
+    std::cout << "  " << (port.is_input ? "input  " : "output ") << std::left << width(port_width)
               << port.port << port.type->idl_name << "  (" << core::to_string(port.qos) << ")\n";
   }
   if (!context.timers().empty()) std::cout << "\ntimers:\n";
   for (const core::DeclaredTimer& timer : context.timers()) {
-    std::cout << "  " << std::left << std::setw(20) << timer.name << timer.period_s << " s\n";
+    std::cout << "  " << std::left << width(port_width) << timer.name << timer.period_s << " s\n";
   }
   return kExitOk;
 }
