@@ -36,6 +36,14 @@ int run_command(const Args& args) {
   StopSignals signals;  // before any thread starts, so all threads inherit the mask
   const core::Deployment deployment = core::load_deployment(file);
   core::runtime::Process process(deployment, process_name);
+  // The signal thread outlives `process` (declared after `signals`): a second
+  // SIGINT/SIGTERM while the participant is deleted, or just after, must not
+  // reach a Process being destroyed. Detached before ~Process, also when
+  // start() throws; on_signal() waits for a handler call in progress.
+  struct DetachHandler {
+    StopSignals& signals;
+    ~DetachHandler() { signals.on_signal(nullptr); }
+  } detach{signals};
   signals.on_signal([&process](int) { process.request_stop(); });
   process.start();
   const int status = process.wait();

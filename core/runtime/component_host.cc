@@ -106,6 +106,9 @@ void ComponentHost::start() {
 void ComponentHost::stop() {
   if (stopped_) return;
   stopped_ = true;
+  // Samples keep arriving (from DDS, or from components not yet stopped):
+  // Component::stop() must be the last work, and the wait below must end.
+  executor_.close_inputs();
   if (!executor_.failed()) {
     executor_.post_task([this] { component_->stop(); });
     executor_.wait_idle();

@@ -28,7 +28,13 @@ void Executor::start() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (running_) return;
   running_ = true;
+  accepting_ = true;
   thread_ = std::thread([this] { loop(); });
+}
+
+void Executor::close_inputs() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  accepting_ = false;
 }
 
 void Executor::stop() {
@@ -36,6 +42,7 @@ void Executor::stop() {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!running_) return;
     running_ = false;
+    accepting_ = false;
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
@@ -50,7 +57,7 @@ void Executor::post_message(std::size_t index, const ErasedMessage& message) {
     std::lock_guard<std::mutex> lock(mutex_);
     Input& input = inputs_[index];
     input.counters->received.fetch_add(1, std::memory_order_relaxed);
-    if (!running_ || failed_) return;
+    if (!accepting_ || failed_) return;
     const std::size_t limit =
         input.qos.when_busy == WhenBusy::kKeepLatest ? 1 : std::max<uint32_t>(1, input.qos.depth);
     if (input.pending.size() >= limit) {
@@ -70,7 +77,7 @@ void Executor::post_message(std::size_t index, const ErasedMessage& message) {
 void Executor::post_timer(std::size_t index) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!running_ || failed_) return;
+    if (!accepting_ || failed_) return;
     Timer& timer = timers_[index];
     if (timer.pending) {
       missed_timer_ticks_.fetch_add(1, std::memory_order_relaxed);

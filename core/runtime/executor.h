@@ -38,6 +38,12 @@ class Executor {
   std::size_t add_timer(std::function<void()> handler);
 
   void start();
+  /// From now on messages and timer ticks are dropped (messages still counted
+  /// as received): work queued before still runs, and a task posted after this
+  /// (the component's stop()) is the last work. Without it a component could
+  /// get messages after its stop(), and an input fed faster than its handler
+  /// would keep the queue from ever draining (wait_idle() would not return).
+  void close_inputs();
   /// Finishes the running handler, discards pending work and joins the thread.
   void stop();
 
@@ -89,6 +95,7 @@ class Executor {
   std::condition_variable wake_;
   std::condition_variable idle_;
   bool running_ = false;
+  bool accepting_ = false;  // messages and timer ticks are queued (close_inputs())
   bool busy_ = false;
   std::atomic<bool> failed_{false};
   std::atomic<uint64_t> missed_timer_ticks_{0};

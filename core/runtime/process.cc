@@ -52,9 +52,9 @@ struct Process::Impl {
       : deployment(d),
         spec(find_process_or_throw(d, process_name)),
         clock(d.clock.mode),
+        logger(spec.host, spec.name, clock),
         dds(d.domain_id, d.transport, d.name + "/" + spec.name, participant_info(spec)),
-        bus(dds),
-        logger(spec.host, spec.name, clock) {}
+        bus(dds) {}
 
   void build();
   void health_loop();
@@ -63,13 +63,19 @@ struct Process::Impl {
   void wait_all_idle();
   void publish_ack(uint64_t step);
   void fail(const std::string& component, const std::string& what);
+  void stop_threads_and_components();
+  void delete_dds_entities();
 
   Deployment deployment;
   ProcessSpec spec;
   ProcessClock clock;
+  // Before dds: the participant's discovery listener may log (type mismatch)
+  // until the participant is deleted, so the logger must outlive it.
+  ProcessLogger logger;
   DdsDomain dds;
   TopicBus bus;
-  ProcessLogger logger;
+  // After bus and dds: destroyed first, but only once no DDS reader is left to
+  // deliver to them (Process::stop() deletes them, whether or not it started).
   std::vector<std::unique_ptr<ComponentHost>> components;
   TimerScheduler timers;
   // Every process writes these topics, so they go straight to DDS rather than
@@ -233,7 +239,12 @@ void Process::Impl::clock_loop() {
 
 Process::Process(const Deployment& deployment, const std::string& process_name)
     : impl_(std::make_unique<Impl>(deployment, process_name)) {
-  impl_->build();
+  try {
+    impl_->build();
+  } catch (...) {
+    impl_->delete_dds_entities();  // before ~Impl destroys the components
+    throw;
+  }
 }
 
 Process::~Process() { stop(); }
@@ -256,22 +267,37 @@ void Process::start() {
                         std::to_string(impl_->deployment.domain_id));
 }
 
+void Process::Impl::stop_threads_and_components() {
+  wake.notify_all();
+  timers.stop();
+  if (clock_thread.joinable()) clock_thread.join();
+  if (health_thread.joinable()) health_thread.join();
+  for (auto& component : components) component->stop();
+}
+
+void Process::Impl::delete_dds_entities() {
+  logger.set_writer(nullptr);
+  dds.set_type_mismatch_handler(nullptr);
+  // Deleting a reader waits for its listener callbacks in flight; after this no
+  // DDS thread calls into a component host.
+  bus.disconnect();
+  health_writer.reset();
+  log_writer.reset();
+  ack_writer.reset();
+}
+
 void Process::stop() {
+  bool was_running = false;
   {
     std::lock_guard<std::mutex> lock(impl_->mutex);
-    if (!impl_->running) return;
+    was_running = impl_->running;
     impl_->running = false;
   }
-  impl_->wake.notify_all();
-  impl_->timers.stop();
-  if (impl_->clock_thread.joinable()) impl_->clock_thread.join();
-  if (impl_->health_thread.joinable()) impl_->health_thread.join();
-  for (auto& component : impl_->components) component->stop();
-  impl_->logger.set_writer(nullptr);
-  impl_->bus.disconnect();
-  impl_->health_writer.reset();
-  impl_->log_writer.reset();
-  impl_->ack_writer.reset();
+  if (was_running) impl_->stop_threads_and_components();
+  // Also for a process that never started: its readers were created by the
+  // constructor and deliver samples until deleted, so they must go before
+  // ~Impl destroys the components (idempotent).
+  impl_->delete_dds_entities();
 }
 
 void Process::request_stop() {

@@ -29,7 +29,8 @@ class Process {
   Process& operator=(const Process&) = delete;
 
   void start();
-  /// Stops timers and components, then deletes every DDS entity.
+  /// Stops timers and components (each gets no message after its stop()), then
+  /// deletes every DDS entity, also when never started. Called by ~Process.
   void stop();
   /// Thread-safe; makes wait() return.
   void request_stop();

@@ -2,10 +2,12 @@
 
 #include "core/supervisor/shm_leftovers.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +16,11 @@
 namespace flisp::test {
 
 ChildProcess::ChildProcess(std::vector<std::string> argv, std::vector<std::string> env) {
+  // Close-on-exec: a child that another thread forks at the same time must not
+  // inherit our write end (our reader would not see end of file until it exits);
+  // dup2 below clears the flag on the child's stdout and stderr.
   int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) throw std::runtime_error("pipe failed");
+  if (pipe2(pipe_fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
@@ -46,11 +51,14 @@ void ChildProcess::read_loop(int fd) {
   char buffer[4096];
   while (true) {
     const ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     std::lock_guard<std::mutex> lock(mutex_);
     output_.append(buffer, static_cast<std::size_t>(n));
   }
   close(fd);
+  std::lock_guard<std::mutex> lock(mutex_);
+  output_closed_ = true;
 }
 
 std::string ChildProcess::output() const {
@@ -88,6 +96,14 @@ bool ChildProcess::running() {
 
 int ChildProcess::wait_exit(std::chrono::milliseconds timeout) {
   if (!wait_until([this] { return !running(); }, timeout)) return -1;
+  // The reader thread may not have read the last lines yet: a test checking the
+  // output right after the exit would miss them.
+  wait_until(
+      [this] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return output_closed_;
+      },
+      std::chrono::seconds(5));
   return exit_status_;
 }
 

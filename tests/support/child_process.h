@@ -33,6 +33,8 @@ class ChildProcess {
   std::size_t count_matches(const std::string& pattern) const;
   void send_signal(int signal_number);
   /// Waits for exit; returns the exit status, 128+signal if killed, or -1 on timeout.
+  /// After an exit, output() holds everything the child printed (up to 5 s more
+  /// for the end of its output, which a grandchild may still hold open).
   int wait_exit(std::chrono::milliseconds timeout);
   bool running();
 
@@ -41,6 +43,7 @@ class ChildProcess {
   pid_t pid_ = -1;
   int exit_status_ = -1;
   bool exited_ = false;
+  bool output_closed_ = false;  // the reader saw end of file (guarded by mutex_)
   mutable std::mutex mutex_;
   std::string output_;
   std::thread reader_;

@@ -8,6 +8,9 @@
 
 #include <signal.h>
 
+#include <regex>
+#include <sstream>
+
 #include "core/deployment.h"
 #include "core/runtime/process.h"
 
@@ -57,6 +60,17 @@ TEST_CASE("flisp component describe lists the planner's ports and parameters",
     CHECK_THAT(run.output, Catch::Contains(parameter));
   }
   CHECK_THAT(run.output, Catch::Contains("max_skew_s") && Catch::Contains("0.05"));
+  // The name column is as wide as the longest name: no name runs into its type.
+  CHECK(std::regex_search(run.output, std::regex("stale_publish_period_s +double +default 0.1")));
+  std::istringstream lines(run.output);
+  for (std::string line; std::getline(lines, line);) {
+    // Parameter lines: "  NAME  TYPE  default VALUE..." (descriptions are indented more).
+    const bool parameter_line =
+        line.find(" default ") != std::string::npos && std::regex_search(line, std::regex("^  \\S"));
+    if (!parameter_line) continue;
+    INFO(line);
+    CHECK(std::regex_search(line, std::regex("^  \\S+ +\\S+ +default ")));
+  }
 }
 
 TEST_CASE("flisp check accepts a deployment with the planner and refuses bad parameters",
