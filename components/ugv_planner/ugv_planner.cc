@@ -118,13 +118,10 @@ LateralAvoidanceParams avoidance_params(const UgvPlannerParams& params) {
 // box top over the floor's rise at the edge of the searched width.
 double highest_obstacle_point_above_invert_m(const UgvPlannerParams& params, double radius_m) {
   const FireflyParams& f = params.avoidance.firefly;
-  const double search_edge_m =
-      std::min(radius_m - f.required_clearance_m(), f.max_inclination * radius_m) +
-      f.required_clearance_m();
-  const double rise_m =
-      search_edge_m < radius_m ? radius_m - std::sqrt(radius_m * radius_m - search_edge_m * search_edge_m)
-                               : radius_m;
-  return params.obstacles.max_height_above_path_m + rise_m;
+  // Eq. (17)-(18)'s limit, as stage 8 computes it, plus the clearance it keeps.
+  const double search_edge_m = LateralCost({}, radius_m, f).limit_m() + f.required_clearance_m();
+  const FloorCrossSection clean_invert{radius_m, radius_m, 0.0};
+  return params.obstacles.max_height_above_path_m + clean_invert.floor_rise_m(search_edge_m);
 }
 
 // The stages in order, filling `plan`; returns early with status and reason set.
