@@ -20,10 +20,11 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # Debian's VTK (pulled in by PCL's io) names MPI::MPI_C in its targets.
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL REQUIRED COMPONENTS common io)
-find_package(OpenCV REQUIRED COMPONENTS core)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc aruco)
 find_package(Protobuf REQUIRED)
 find_package(Catch2 2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings apply to our own targets only (generated code is built without them).

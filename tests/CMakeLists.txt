@@ -19,3 +19,11 @@ add_subdirectory(ugv_planner_component)
 add_subdirectory(pcd_io)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
+
+# The simulator's tests, one folder per simulator library (tests/sim_*).
+file(GLOB sim_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*)
+foreach(dir ${sim_test_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
