@@ -1,0 +1,7 @@
+# The simulated UAV: a PX4-offboard-like velocity-controlled quadrotor
+# (flisp_sim_uav, no DDS, no framework) and the sim/uav component around it.
+# docs/components/sim_uav.md.
+flisp_library(flisp_sim_uav SOURCES uav_model.cc uav_start.cc LIBS Eigen3::Eigen flisp_sim_world)
+
+flisp_component(flisp_sim_uav_component SOURCES component/uav_component.cc
+  LIBS flisp_sim_uav flisp_sim_world flisp_msgs)
