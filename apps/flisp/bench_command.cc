@@ -1,10 +1,12 @@
-// flisp bench transport|ugv ...: the benchmarks of tests/bench/. Internal:
+// flisp bench transport|ugv|sim ...: the benchmarks of tests/bench/ and, for sim,
+// apps/flisp/sim_bench.cc. Internal:
 // `bench transport --role sink|raw-sink` runs that benchmark's child process.
 #include <atomic>
 #include <cstdlib>
 #include <iostream>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/sim_bench.h"
 #include "apps/flisp/signals.h"
 #include "tests/bench/transport_bench.h"
 #include "tests/bench/ugv_bench.h"
@@ -16,6 +18,7 @@ namespace {
 const char* kUsage =
     "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]\n"
     "       flisp bench ugv [--frames N]\n"
+    "       flisp bench sim [--frames N] [--world FILE]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -33,7 +36,11 @@ const char* kUsage =
     "              total median, p99 and max, per-scenario times and statuses, peak RSS and\n"
     "              heap growth; PASS/MISS for median <= 0.5 ms, p99 <= 2 ms, no growth.\n"
     "options:\n"
-    "  --frames N    frames measured after 500 warm-up frames (default 10000)\n";
+    "  --frames N    frames measured after 500 warm-up frames (default 10000)\n"
+    "  sim         the simulated OS1-64 (Embree ray caster, sensor model, organized cloud) on\n"
+    "              one thread: 64 x 1024 sweeps along a world's tunnel (default the 1.2 km\n"
+    "              config/worlds/field_site.yaml); frames/s, rays/s, build times, p50/p99;\n"
+    "              PASS/MISS for >= 20 frames/s. `flisp bench sim --help` for its options.\n";
 
 bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
   char* end = nullptr;
@@ -80,8 +87,9 @@ int bench_command(const Args& args) {
     return args.empty() ? kExitUsage : kExitOk;
   }
   if (args[0] == "ugv") return ugv_bench(args);
+  if (args[0] == "sim") return sim_bench(args);
   if (args[0] != "transport") {
-    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv\n\n"
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim\n\n"
               << kUsage;
     return kExitUsage;
   }
