@@ -70,7 +70,9 @@ class Pilot : public core::Component {
         std::lock_guard<std::mutex> lock(harness().mutex);
         if (harness().plan) s = harness().plan(now - *start_);
       }
-      if (s) out_.publish(std::move(*s));
+      if (!s) return;
+      s->header().stamp(core::to_msg_time(clock().now()));  // the hover timeout runs from it
+      out_.publish(std::move(*s));
     });
   }
 

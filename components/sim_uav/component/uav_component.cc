@@ -11,6 +11,7 @@
 #include "components/sim_world/world_queries.h"
 #include "core/component.h"
 #include "core/component_registry.h"
+#include "core/stamped_history.h"
 #include "flisp/msg/geometry.h"
 #include "flisp/msg/sim.h"
 #include "flisp/msg/velocity.h"
@@ -100,7 +101,7 @@ class SimUav : public core::Component {
     truth_out_ = declare_output<msg::Odometry>("ground_truth", kTruthQoS);
     collision_out_ = declare_output<msg::Collision>("collision", kCollisionQoS);
     declare_input<msg::VelocitySetpoint>(
-        "setpoint", [this](const core::MessagePtr<msg::VelocitySetpoint>& m) { on_setpoint(*m); });
+        "setpoint", [this](const core::MessagePtr<msg::VelocitySetpoint>& m) { setpoints_.add(m); });
     declare_timer("physics", 1.0 / params_.rate_hz, [this] { step(); });
   }
 
@@ -128,7 +129,9 @@ class SimUav : public core::Component {
     setpoint.linear = {m.linear().x(), m.linear().y(), m.linear().z()};
     setpoint.yaw_rate_radps = m.angular().z();
     setpoint.hold = m.hold();
-    model_.command(setpoint, clock().now_seconds());
+    // The hover timeout runs from the setpoint's stamp (the sender's clock,
+    // the simulation's own in simulation).
+    model_.command(setpoint, core::ns_to_seconds(core::stamp_of(m)));
   }
 
   void step() {
@@ -140,6 +143,12 @@ class SimUav : public core::Component {
                                  : 1.0 / params_.rate_hz;
     last_step_ = now;
     if (dt <= 0.0) return;
+    // The newest setpoint stamped before this step (core/stamped_history.h:
+    // whether one stamped at this very tick has arrived is a race).
+    if (const auto setpoint = setpoints_.latest_before(now); setpoint && setpoint != applied_) {
+      on_setpoint(*setpoint);
+      applied_ = setpoint;
+    }
     if (std::optional<Contact> contact = model_.step(dt, t)) {
       publish_collision(*contact, now);
     }
@@ -193,6 +202,8 @@ class SimUav : public core::Component {
   UavModel model_;
   core::Output<msg::Odometry> truth_out_;
   core::Output<msg::Collision> collision_out_;
+  core::StampedHistory<msg::VelocitySetpoint> setpoints_;
+  core::MessagePtr<msg::VelocitySetpoint> applied_;
   std::optional<core::TimeNs> last_step_;
   std::string rejected_frame_;
 };
