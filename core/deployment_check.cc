@@ -7,6 +7,7 @@
 
 #include "core/component_registry.h"
 #include "core/recording_context.h"
+#include "core/runtime/framework_topics.h"
 
 namespace flisp::core {
 
@@ -156,6 +157,9 @@ class Checker {
       }
       check_qos(topic, output, input);
     }
+    // The framework's processes acknowledge ticks on this topic in lock-step
+    // mode; in simulated mode nobody does, and a clock source needs none.
+    if (topic == runtime::kClockAckTopic && deployment_.clock.mode != ClockMode::kReal) return;
     const auto& external = deployment_.external_topics;
     if (fed || report_.unconstructed > 0 ||
         std::find(external.begin(), external.end(), topic) != external.end()) {

@@ -209,6 +209,23 @@ TEST_CASE("check: a wired deployment is valid", "[deployment_check]") {
         "deployment 'check' (check.yaml): valid: 1 processes, 2 components, 1 topics\n");
 }
 
+TEST_CASE("check: a clock source's acknowledgement input is fed by the framework in simulated time",
+          "[deployment_check]") {
+  const std::string clock =
+      "      - {name: clock, type: core/sim_clock, remap: {clock: flisp/clock, clock_ack: flisp/clock_ack}}\n";
+  for (const char* mode : {"simulated", "lockstep"}) {
+    INFO("clock mode " << mode);
+    const DeploymentCheckReport report =
+        check_deployment(deployment(clock, std::string("clock: {mode: ") + mode + "}\n"));
+    INFO(problems_of(report));
+    CHECK(report.ok());
+  }
+  // In real time nothing acknowledges: a clock source there is a mistake worth naming.
+  const DeploymentCheckReport real = check_deployment(deployment(clock));
+  CHECK_FALSE(real.ok());
+  CHECK_THAT(problems_of(real), Catch::Contains("flisp/clock_ack"));
+}
+
 TEST_CASE("check: an unregistered type lists the registered ones", "[deployment_check]") {
   const DeploymentCheckReport report =
       check_deployment(deployment("      - {name: x, type: test/nothing}\n"));
