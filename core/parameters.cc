@@ -198,6 +198,13 @@ struct ParameterDeclaration::Impl {
     const std::string parent = group.empty() ? "" : group.substr(0, group.size() - 1);
     for (const std::string& key : tree->keys(parent)) {
       const std::string full = group + key;
+      if (const std::size_t dot = key.find('.'); dot != std::string::npos) {
+        // Dotted names are how groups are declared, not how they are written:
+        // the tree would look for `a: {b: ...}` and never read this key.
+        add(tree->location(full), "parameter key '" + full + "' contains '.': write the group as " +
+                                      key.substr(0, dot) + ": {" + key.substr(dot + 1) + ": ...}");
+        continue;
+      }
       if (std::find(declared.begin(), declared.end(), full) != declared.end()) continue;
       const bool is_group = std::any_of(declared.begin(), declared.end(), [&](const std::string& n) {
         return n.compare(0, full.size() + 1, full + ".") == 0;

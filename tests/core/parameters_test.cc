@@ -197,6 +197,15 @@ TEST_CASE("parameters: dotted names read nested mappings", "[parameters]") {
   CHECK_FALSE(tree.has("window.depth"));
 }
 
+TEST_CASE("parameters: a dotted key is refused, not silently ignored", "[parameters]") {
+  CHECK(error_of<GroupedParams>("window.far_m: 20\n") ==
+        "demo.yaml:1:1: component 'source' (demo/cloud_source): parameter key 'window.far_m' "
+        "contains '.': write the group as window: {far_m: ...}");
+  CHECK_THAT(error_of<GroupedParams>("window:\n  history.depth: 7\n"),
+             Catch::Contains("parameter key 'window.history.depth' contains '.': write the group "
+                             "as history: {depth: ...}"));
+}
+
 TEST_CASE("parameters: problems inside groups name the full path and its line", "[parameters]") {
   CHECK(error_of<GroupedParams>("window:\n  near_m: -1\n") ==
         "demo.yaml:2:3: component 'source' (demo/cloud_source): parameter 'window.near_m' = -1: "
