@@ -10,3 +10,7 @@ set_tests_properties(bench_transport_quick PROPERTIES TIMEOUT 120 LABELS bench
 add_test(NAME bench_ugv_quick COMMAND flisp bench ugv --frames 500)
 set_tests_properties(bench_ugv_quick PROPERTIES TIMEOUT 120 LABELS bench
   PASS_REGULAR_EXPRESSION "bench ugv: complete, [0-9]+ stages, 8 scenarios")
+add_test(NAME bench_sim_quick COMMAND flisp bench sim --frames 20
+  --world ${PROJECT_SOURCE_DIR}/config/worlds/field_site.yaml)
+set_tests_properties(bench_sim_quick PROPERTIES TIMEOUT 120 LABELS bench
+  PASS_REGULAR_EXPRESSION "bench sim: complete")
