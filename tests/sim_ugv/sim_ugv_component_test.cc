@@ -111,7 +111,7 @@ class Commander : public core::Component {
 // A straight 200 m circular tunnel with a closed gate at station 8.
 std::string world_file() {
   static const std::string path = [] {
-    const std::string p = "/tmp/flisp_sim_ugv_test_world.yaml";
+    const std::string p = flisp::test::make_temp_dir("flisp-sim-ugv") + "/world.yaml";
     std::ofstream(p) << "name: ugv_test\n"
                         "section: {shape: circular, diameter_m: 13}\n"
                         "segments:\n"
