@@ -414,16 +414,20 @@ ProcessSpec read_process(const Reader& reader, const Entry& entry,
 
 }  // namespace
 
-Deployment parse_deployment(const std::string& yaml_text, const std::string& file) {
+Deployment parse_deployment(const std::string& yaml_text, const std::string& file,
+                            const std::vector<std::string>& argument_options) {
+  std::vector<DeploymentArgument> arguments = resolve_arguments(yaml_text, file, argument_options);
   // Syntax, duplicate keys and a top-level mapping are checked by the tree.
-  const ParameterTree document = ParameterTree::parse(yaml_text, file);
+  const ParameterTree document =
+      ParameterTree::parse(substitute_arguments(yaml_text, file, arguments), file);
   const Reader reader(file);
   const Entry root = reader.root(document.node());
-  reader.expect_keys(
-      root, {"name", "domain_id", "clock", "transport", "hosts", "processes", "external_topics"});
+  reader.expect_keys(root, {"name", "domain_id", "arguments", "clock", "transport", "hosts",
+                            "processes", "external_topics"});
 
   Deployment deployment;
   deployment.file = file;
+  deployment.arguments = std::move(arguments);
   deployment.name = reader.non_empty_text(reader.need(root, "name"));
   deployment.domain_id = reader.integer(reader.need(root, "domain_id"), 0, kMaxDomainId);
   if (const auto clock = reader.find(root, "clock")) {
@@ -456,7 +460,7 @@ Deployment parse_deployment(const std::string& yaml_text, const std::string& fil
   return deployment;
 }
 
-Deployment load_deployment(const std::string& path) {
+Deployment load_deployment(const std::string& path, const std::vector<std::string>& argument_options) {
   std::error_code ignored;
   if (std::filesystem::is_directory(path, ignored)) {
     throw ConfigError({path, 0, 0}, "cannot read the deployment file (it is a directory)");
@@ -468,7 +472,7 @@ Deployment load_deployment(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_deployment(text.str(), path);
+  return parse_deployment(text.str(), path, argument_options);
 }
 
 }  // namespace flisp::core

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/clock.h"
+#include "core/deployment_arguments.h"
 #include "core/errors.h"
 #include "core/parameter_tree.h"
 #include "core/qos.h"
@@ -76,6 +77,7 @@ struct Deployment {
   std::vector<HostSpec> hosts;
   std::vector<ProcessSpec> processes;
   std::vector<std::string> external_topics;  ///< inputs fed from outside the deployment
+  std::vector<DeploymentArgument> arguments;  ///< declared arguments with the values used
 
   const ProcessSpec* find_process(const std::string& name) const;
   const HostSpec* find_host(const std::string& name) const;
@@ -86,10 +88,14 @@ struct Deployment {
 bool is_valid_topic_name(const std::string& topic);
 
 /// Loads and checks the structure of a deployment file (keys, types, names,
-/// uniqueness). Throws ConfigError with file, line and key on any problem.
-/// Component types and parameters are checked by check_deployment().
-Deployment load_deployment(const std::string& path);
+/// uniqueness), after substituting its arguments (deployment_arguments.h) with
+/// `argument_options` from the command line ("--world", "x.yaml", "--fast").
+/// Throws ConfigError with file, line and key on any problem. Component types
+/// and parameters are checked by check_deployment().
+Deployment load_deployment(const std::string& path,
+                           const std::vector<std::string>& argument_options = {});
 /// Same, from text (tests); `file` names it in errors.
-Deployment parse_deployment(const std::string& yaml_text, const std::string& file);
+Deployment parse_deployment(const std::string& yaml_text, const std::string& file,
+                            const std::vector<std::string>& argument_options = {});
 
 }  // namespace flisp::core

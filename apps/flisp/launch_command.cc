@@ -28,7 +28,7 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: flisp launch DEPLOYMENT [--host NAME] [--max-restarts N] [--no-restart]\n"
-    "                               [--stop-timeout SECONDS]\n";
+    "                               [--stop-timeout SECONDS] [--ARGUMENT VALUE]...\n";
 
 constexpr const char* kHelp =
     "\n"
@@ -45,6 +45,9 @@ constexpr const char* kHelp =
     "                         launch exits 1 (same as --max-restarts 0)\n"
     "  --stop-timeout SECONDS time processes get to exit after SIGTERM before SIGKILL\n"
     "                         (default: 10)\n"
+    "  --ARGUMENT VALUE       set one of the deployment's arguments (its `arguments:`\n"
+    "                         section; --CHOICE alone selects a choice); passed on to\n"
+    "                         every process (docs/deployment.md)\n"
     "  -h, --help             show this help\n"
     "\n"
     "Restarts: a process that exits while launch is not stopping (with any status, even\n"
@@ -68,6 +71,7 @@ struct LaunchOptions {
   std::optional<int> max_restarts;
   bool no_restart = false;
   double stop_timeout_s = 10.0;
+  std::vector<std::string> argument_options;  ///< --NAME VALUE for the deployment's arguments
 };
 
 std::optional<int> parse_count(const std::string& text) {
@@ -121,6 +125,8 @@ std::optional<int> parse_arguments(const Args& args, LaunchOptions* options) {
       options->no_restart = true;
     } else if (options->file.empty() && arg.rfind("-", 0) != 0) {
       options->file = arg;
+    } else if (!options->file.empty()) {
+      options->argument_options.push_back(arg);  // the deployment's arguments judge these
     } else {
       return usage_error("unexpected argument '" + arg + "'");
     }
@@ -193,7 +199,7 @@ int launch_command(const Args& args) {
     }
   });
 
-  const core::Deployment deployment = core::load_deployment(options.file);
+  const core::Deployment deployment = core::load_deployment(options.file, options.argument_options);
   std::vector<std::string> host_names;
   for (const core::HostSpec& host : deployment.hosts) host_names.push_back(host.name);
   if (options.host && deployment.find_host(*options.host) == nullptr) {
@@ -212,9 +218,10 @@ int launch_command(const Args& args) {
   std::vector<std::string> names;
   for (const core::ProcessSpec& process : deployment.processes) {
     if (options.host && process.host != *options.host) continue;
-    children.push_back({process.name,
-                        {program, "run", options.file, "--process", process.name},
-                        "/proc/self/exe"});
+    std::vector<std::string> argv{program, "run", options.file, "--process", process.name};
+    // Every process reads the file with the same argument values.
+    argv.insert(argv.end(), options.argument_options.begin(), options.argument_options.end());
+    children.push_back({process.name, argv, "/proc/self/exe"});
     names.push_back(process.name);
   }
   const std::string where = options.host ? "host '" + *options.host + "'" : "all hosts";

@@ -1,4 +1,5 @@
-// flisp run DEPLOYMENT --process NAME: runs one process until SIGINT/SIGTERM.
+// flisp run DEPLOYMENT [--process NAME] [--ARGUMENT VALUE]...: runs one process
+// until SIGINT/SIGTERM.
 #include <signal.h>
 
 #include <iostream>
@@ -11,30 +12,50 @@
 
 namespace flisp::apps {
 
+constexpr const char* kUsage = "usage: flisp run DEPLOYMENT [--process NAME] [--ARGUMENT VALUE]...\n";
+
 int run_command(const Args& args) {
   std::string file;
   std::string process_name;
+  std::vector<std::string> argument_options;  // judged by the deployment's arguments
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--process" && i + 1 < args.size()) {
       process_name = args[++i];
     } else if (args[i] == "--help" || args[i] == "-h") {
-      std::cout << "usage: flisp run DEPLOYMENT --process NAME\n"
-                   "Runs one process of the deployment until SIGINT or SIGTERM, then deletes its\n"
-                   "DDS participant. Exits 70 when a component's handler threw.\n";
+      std::cout << kUsage
+                << "Runs one process of the deployment (--process may be left out when it has\n"
+                   "only one) until SIGINT or SIGTERM, then deletes its DDS participant. Exits 70\n"
+                   "when a component's handler threw. --ARGUMENT VALUE sets one of the\n"
+                   "deployment's arguments (docs/deployment.md); with DEPLOYMENT given, --help\n"
+                   "lists them.\n";
+      if (!file.empty()) std::cout << "\narguments of " << file << ":\n"
+                                   << core::describe_arguments(core::load_deployment(file).arguments);
       return kExitOk;
     } else if (file.empty() && args[i].rfind("--", 0) != 0) {
       file = args[i];
+    } else if (!file.empty()) {
+      argument_options.push_back(args[i]);
     } else {
-      std::cerr << "flisp run: unexpected argument '" << args[i] << "'\n";
+      std::cerr << "flisp run: unexpected argument '" << args[i] << "'\n" << kUsage;
       return kExitUsage;
     }
   }
-  if (file.empty() || process_name.empty()) {
-    std::cerr << "usage: flisp run DEPLOYMENT --process NAME\n";
+  if (file.empty()) {
+    std::cerr << kUsage;
     return kExitUsage;
   }
   StopSignals signals;  // before any thread starts, so all threads inherit the mask
-  const core::Deployment deployment = core::load_deployment(file);
+  const core::Deployment deployment = core::load_deployment(file, argument_options);
+  if (process_name.empty()) {
+    if (deployment.processes.size() != 1) {
+      std::cerr << "flisp run: deployment '" << deployment.name << "' has "
+                << deployment.processes.size() << " processes; name one with --process:";
+      for (const core::ProcessSpec& process : deployment.processes) std::cerr << " " << process.name;
+      std::cerr << " (or start them all with flisp launch)\n";
+      return kExitUsage;
+    }
+    process_name = deployment.processes.front().name;
+  }
   core::runtime::Process process(deployment, process_name);
   // The signal thread outlives `process` (declared after `signals`): a second
   // SIGINT/SIGTERM while the participant is deleted, or just after, must not

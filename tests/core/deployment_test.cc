@@ -178,7 +178,7 @@ TEST_CASE("deployment: a bad QoS value names the path, the value and the choices
 TEST_CASE("deployment: unknown keys are rejected everywhere with the allowed keys",
           "[deployment]") {
   CHECK(error_of(std::string(kMinimal) + "extra: 1\n") ==
-        "demo.yaml:8:1: unknown key 'extra'; allowed keys: name, domain_id, clock, transport, "
+        "demo.yaml:8:1: unknown key 'extra'; allowed keys: name, domain_id, arguments, clock, transport, "
         "hosts, processes, external_topics");
   CHECK(error_of(with_component_line("parms: {}")) ==
         "demo.yaml:8:9: processes[0].components[0]: unknown key 'parms'; allowed keys: name, "
