@@ -147,6 +147,36 @@ TEST_CASE("launch names the hosts when asked for an unknown one") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("launch passes the deployment's arguments on to every process") {
+  const std::string dir = make_temp_dir("flisp-launch");
+  const std::string file = dir + "/arguments.yaml";
+  write_file(file, R"(name: launch_arguments
+domain_id: 151
+arguments:
+  rate: {default: "2", help: scans per second}
+  width: {default: narrow, choices: {narrow: 16, wide: 256}}
+transport: {interfaces: [127.0.0.1]}
+processes:
+  - name: producer
+    components:
+      - {name: lidar, type: demo/synthetic_cloud_source, params: {rate_hz: "${rate}", rows: 4, columns: "${width}"}, remap: {cloud: arguments/points}}
+  - name: consumer
+    components:
+      - {name: monitor, type: demo/cloud_monitor, params: {report_period_s: 1.0}, remap: {cloud: arguments/points}}
+)");
+  ChildProcess launch({flisp_program(), "launch", file, "--rate", "20", "--wide"});
+  // The producer scans 4 x 256 at 20 Hz (the defaults would give 4 x 16 at 2 Hz).
+  REQUIRE(launch.wait_for_output(R"(clouds: (1[6-9]|2[0-4]) in the last period, [0-9]+ in all; last 4x256)",
+                                 30s));
+  launch.send_signal(SIGTERM);
+  CHECK(launch.wait_exit(30s) == 0);
+  ChildProcess wrong({flisp_program(), "launch", file, "--speed", "3"});
+  CHECK(wrong.wait_exit(30s) == 1);
+  CHECK_THAT(wrong.output(), Catch::Contains("unknown option --speed; this deployment takes --rate, "
+                                             "--width, --narrow, --wide"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("launch --help documents every option") {
   ChildProcess launch({flisp_program(), "launch", "--help"});
   CHECK(launch.wait_exit(30s) == 0);
