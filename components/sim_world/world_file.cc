@@ -1,6 +1,9 @@
 #include "components/sim_world/world_file.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -110,7 +113,15 @@ World parse_world(const std::string& yaml_text, const std::string& source_name) 
 
 World load_world_file(const std::string& path) {
   std::ifstream file(path);
-  if (!file) fail_at({path, ""}, YAML::Mark(), "cannot open the world file");
+  if (!file) {
+    std::error_code ignored;
+    const bool relative = std::filesystem::path(path).is_relative();
+    fail_at({path, ""}, YAML::Mark(),
+            std::string("cannot open the world file (") + std::strerror(errno) + ")" +
+                (relative ? "; relative paths start at the working directory " +
+                                std::filesystem::current_path(ignored).string()
+                          : ""));
+  }
   std::ostringstream text;
   text << file.rdbuf();
   if (file.bad()) fail_at({path, ""}, YAML::Mark(), "cannot read the world file");

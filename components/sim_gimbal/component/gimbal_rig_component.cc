@@ -183,6 +183,15 @@ struct GimbalRigParams {
 
 namespace {
 
+// The world file, or a ConfigError naming the parameter (flisp check shows it).
+World load_world_parameter(const std::string& path) {
+  try {
+    return load_world_file(path);
+  } catch (const WorldError& error) {
+    throw core::ConfigError({}, "sim/gimbal_rig: parameter 'world' = " + path + ": " + error.what());
+  }
+}
+
 Eigen::Isometry3d pose_of(const msg::Odometry& o) {
   const auto& p = o.pose().position();
   const auto& q = o.pose().orientation();
@@ -212,7 +221,7 @@ class SimGimbalRig : public core::Component {
   explicit SimGimbalRig(core::ComponentContext& context)
       : Component(context),
         params_(finished(declare_parameters<GimbalRigParams>())),
-        world_(load_world_file(params_.world)),
+        world_(load_world_parameter(params_.world)),
         caster_(std::make_unique<RayCaster>(build_world_mesh(world_))),
         gimbal_(params_.gimbal),
         renderer_(params_.render),
