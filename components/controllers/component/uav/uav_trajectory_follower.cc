@@ -1,0 +1,242 @@
+// uav/trajectory_follower: the UAV's trajectory generation and outer loop
+// (paper section IV-C) as a component. Each UAV path (poses in the UGV's LiDAR
+// frame at the scan's stamp) is mapped into the UGV's odom with the UGV
+// odometry at that stamp and the base_link -> LiDAR mount, and replanned from
+// the state commanded now as a cubic non-uniform B-spline with eq. 40's
+// curvature-aware time allocation. A timer runs the feed-forward PD
+// controller on the UAV's pose (`uav_pose`: the simulator's ground truth or,
+// later, the tracker's estimate; the deployment picks the topic) and publishes
+// world-frame velocity setpoints; it holds when the path says stop or an input
+// is stale. docs/components/trajectory_follower.md.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "components/controllers/component/follower_messages.h"
+#include "components/controllers/hold_decision.h"
+#include "components/controllers/uav_pd_controller.h"
+#include "components/trajectory/bspline_trajectory.h"
+#include "components/trajectory/path_ahead.h"
+#include "core/component.h"
+#include "core/component_registry.h"
+#include "core/stamped_history.h"
+#include "flisp/msg/geometry.h"
+#include "flisp/msg/path.h"
+#include "flisp/msg/velocity.h"
+
+namespace flisp::control {
+
+struct UavFollowerParams {
+  double rate_hz = 20.0;
+  double path_timeout_s = 1.0;
+  double pose_timeout_s = 0.5;
+  double max_stamp_gap_s = 0.2;
+  double min_gap_m = 0.5;
+  Mount mount{0.3, 0.0, 1.1, 0.0, 0.0, 0.0};
+  double max_speed_mps = 2.0;
+  double max_accel_mps2 = 1.5;
+  double k_curv = 8.0;
+  double p_curv = 1.5;
+  UavControllerParams controller;
+  double trajectory_period_s = 0.5;
+  double trajectory_step_s = 0.5;
+  std::string odom_frame = "odom";
+  std::string lidar_frame = "os_lidar";
+  std::string setpoint_frame = "world";
+  Mount odom_from_pose;  ///< only x, y, z, yaw used
+
+
+  void declare(core::ParameterDeclaration& d) {
+    d.field("rate_hz", rate_hz, "setpoint rate [Hz]").range(20.0, 500.0);
+    d.field("path_timeout_s", path_timeout_s, "hold when the newest path is older than this [s]")
+        .range(0.05, 60.0);
+    d.field("pose_timeout_s", pose_timeout_s, "hold when uav_pose or ugv_odometry is older than this [s]")
+        .range(0.01, 10.0);
+    d.field("max_stamp_gap_s", max_stamp_gap_s,
+            "largest gap between a path's stamp and the UGV odometry used to place it [s]")
+        .range(0.001, 5.0);
+    d.field("min_gap_m", min_gap_m, "waypoints closer than this to the commanded position are skipped [m]")
+        .range(0.0, 10.0);
+    d.field("mount.x_m", mount.x_m, "UGV LiDAR origin in the UGV's base_link [m]").range(-10.0, 10.0);
+    d.field("mount.y_m", mount.y_m, "as x_m [m]").range(-10.0, 10.0);
+    d.field("mount.z_m", mount.z_m, "as x_m [m]").range(-10.0, 10.0);
+    d.field("mount.roll_rad", mount.roll_rad, "LiDAR frame in base_link, R = Rz Ry Rx [rad]").range(-3.1416, 3.1416);
+    d.field("mount.pitch_rad", mount.pitch_rad, "as roll_rad [rad]").range(-3.1416, 3.1416);
+    d.field("mount.yaw_rad", mount.yaw_rad, "as roll_rad [rad]").range(-3.1416, 3.1416);
+    d.field("limits.max_speed_mps", max_speed_mps, "trajectory speed limit (3D norm) [m/s]").range(0.01, 20.0);
+    d.field("limits.max_accel_mps2", max_accel_mps2, "trajectory acceleration limit [m/s^2]").range(0.01, 20.0);
+    d.field("limits.max_horizontal_speed_mps", controller.max_horizontal_speed_mps,
+            "setpoint horizontal speed limit [m/s]").range(0.01, 20.0);
+    d.field("limits.max_up_speed_mps", controller.max_up_speed_mps, "setpoint climb limit [m/s]").range(0.01, 20.0);
+    d.field("limits.max_down_speed_mps", controller.max_down_speed_mps, "setpoint descent limit [m/s]")
+        .range(0.01, 20.0);
+    d.field("limits.max_yaw_rate_rps", controller.max_yaw_rate_rps, "setpoint yaw-rate limit [rad/s]")
+        .range(0.01, 10.0);
+    d.field("time_scaling.k_curv", k_curv, "eq. 40 gain").range(0.0, 100.0);
+    d.field("time_scaling.p", p_curv, "eq. 40 exponent").range(0.1, 10.0);
+    d.field("gains.kp", controller.kp, "position error -> velocity [1/s]").range(0.0, 20.0);
+    d.field("gains.kd", controller.kd, "velocity error -> velocity").range(0.0, 5.0);
+    d.field("gains.kp_yaw", controller.kp_yaw, "yaw error -> yaw rate [1/s]").range(0.0, 20.0);
+    d.field("track_yaw", controller.track_yaw, "turn to the direction of flight (false: keep the yaw)");
+    d.field("trajectory_period_s", trajectory_period_s, "how often the trajectory is published [s]")
+        .range(0.05, 60.0);
+    d.field("trajectory_step_s", trajectory_step_s, "sample spacing of the published trajectory [s]")
+        .range(0.01, 10.0);
+    d.field("frames.odom", odom_frame, "the UGV's odometry frame, also that of uav_pose").non_empty();
+    d.field("frames.lidar", lidar_frame, "frame of the paths (also accepted: frames.odom)").non_empty();
+    d.field("odom_from_pose.x_m", odom_from_pose.x_m,
+            "uav_pose's frame in odom (identity when uav_pose is in odom; in simulation, world "
+            "in odom: minus the UGV's start pose) [m]")
+        .range(-1e6, 1e6);
+    d.field("odom_from_pose.y_m", odom_from_pose.y_m, "as x_m [m]").range(-1e6, 1e6);
+    d.field("odom_from_pose.z_m", odom_from_pose.z_m, "as x_m [m]").range(-1e6, 1e6);
+    d.field("odom_from_pose.yaw_rad", odom_from_pose.yaw_rad, "as x_m [rad]").range(-3.1416, 3.1416);
+    d.field("frames.setpoint", setpoint_frame, "header.frame_id of the setpoints (a world ENU frame)")
+        .non_empty();
+  }
+  std::string validate() const { return ""; }
+};
+
+class UavTrajectoryFollower : public core::Component {
+ public:
+  static constexpr core::QoS kPathQoS{core::Reliability::kReliable, core::Durability::kVolatile, 1,
+                                      core::WhenBusy::kKeepLatest};
+
+  explicit UavTrajectoryFollower(core::ComponentContext& context)
+      : Component(context),
+        params_(declare_parameters<UavFollowerParams>()),
+        odom_from_pose_(params_.odom_from_pose.transform()) {
+    setpoint_out_ = declare_output<msg::VelocitySetpoint>("setpoint");
+    trajectory_out_ = declare_output<msg::Path>("trajectory", kPathQoS);
+    declare_input<msg::Odometry>(
+        "ugv_odometry", [this](const core::MessagePtr<msg::Odometry>& m) { on_ugv_odometry(m); },
+        kSecondaryQoS);
+    declare_input<msg::Odometry>("uav_pose", [this](const core::MessagePtr<msg::Odometry>& m) { on_pose(m); });
+    declare_input<msg::Path>("path", [this](const core::MessagePtr<msg::Path>& m) { on_path(*m); }, kPathQoS);
+    declare_timer("control", 1.0 / params_.rate_hz, [this] { control(); });
+    declare_timer("publish_trajectory", params_.trajectory_period_s, [this] { publish_trajectory(); });
+  }
+
+ private:
+  double age_s(core::TimeNs stamp) const { return core::ns_to_seconds(clock().now() - stamp); }
+
+  void on_ugv_odometry(const core::MessagePtr<msg::Odometry>& odometry) {
+    ugv_odometry_.add(odometry);
+  }
+
+  void on_pose(const core::MessagePtr<msg::Odometry>& pose) {
+    if (!pose_ || core::stamp_of(*pose) >= core::stamp_of(*pose_)) pose_ = pose;
+  }
+
+  // The UAV in odom (where the trajectories are), from uav_pose.
+  UavState measured_state() const {
+    const Eigen::Isometry3d pose = odom_from_pose_ * isometry_of(pose_->pose());
+    const auto& v = pose_->twist().linear();  // in the body frame (child_frame_id)
+    return {pose.translation(), pose.linear() * Eigen::Vector3d(v.x(), v.y(), v.z()),
+            yaw_of(pose_->pose().orientation()) + params_.odom_from_pose.yaw_rad};
+  }
+
+  // The state a new plan starts from: the commanded one while tracking,
+  // otherwise the UAV's own, at rest in acceleration.
+  trajectory::TrajectoryState commanded_state() const {
+    if (trajectory_ && !holding_) return trajectory_->sample(age_s(trajectory_start_));
+    const UavState measured = measured_state();
+    trajectory::TrajectoryState state;
+    state.position = measured.position;
+    state.velocity = measured.velocity;
+    state.yaw_rad = measured.yaw_rad;
+    return state;
+  }
+
+  void on_path(const msg::Path& path) {
+    const core::TimeNs stamp = core::stamp_of(path);
+    last_path_ = stamp;
+    problem_ = path_problem(path);
+    if (!problem_.empty()) return trajectory_.reset();
+    Eigen::Isometry3d odom_from_path = Eigen::Isometry3d::Identity();
+    const std::string frame = path.header().frame_id().to_string();
+    if (frame == params_.lidar_frame) {
+      const auto odom = ugv_odometry_.latest_before(stamp + 1);
+      if (!odom || core::ns_to_seconds(stamp - core::stamp_of(*odom)) > params_.max_stamp_gap_s) {
+        problem_ = "no UGV odometry within max_stamp_gap_s of the path's stamp";
+        return trajectory_.reset();
+      }
+      odom_from_path = isometry_of(odom->pose()) * params_.mount.transform();
+    } else if (frame != params_.odom_frame) {
+      problem_ = "path in frame '" + frame + "', expected '" + params_.lidar_frame + "' or '" +
+                 params_.odom_frame + "'";
+      return trajectory_.reset();
+    }
+    if (!pose_) return;
+    const trajectory::TrajectoryState start = commanded_state();
+    const std::vector<Eigen::Vector3d> ahead =
+        trajectory::path_ahead(positions_in(path, odom_from_path), start.position, params_.min_gap_m);
+    if (ahead.empty()) return trajectory_.reset();
+    trajectory::BSplineOptions options;
+    options.limits = {params_.max_speed_mps, params_.max_accel_mps2};
+    options.k_curv = params_.k_curv;
+    options.p_curv = params_.p_curv;
+    auto spline = std::make_unique<trajectory::BSplineTrajectory>(start, ahead, options);
+    if (!spline->within_limits()) log().warn("B-spline time scaling did not reach the limits");
+    trajectory_ = std::move(spline);
+    trajectory_start_ = clock().now();
+    holding_ = false;
+  }
+
+  void control() {
+    FollowerInputs inputs;
+    if (last_path_) inputs.path_age_s = age_s(*last_path_);
+    inputs.path_problem = problem_;
+    // The UAV's pose drives the loop; the UGV odometry only places paths, and
+    // a stale one shows up as a path problem on the next path.
+    if (pose_) inputs.state_age_s = age_s(core::stamp_of(*pose_));
+    inputs.have_trajectory = trajectory_ != nullptr;
+    const std::string reason = hold_reason(inputs, {params_.path_timeout_s, params_.pose_timeout_s});
+    msg::VelocitySetpoint setpoint;
+    setpoint.header().frame_id(params_.setpoint_frame);
+    setpoint.header().stamp(core::to_msg_time(clock().now()));
+    if (!reason.empty()) {
+      if (reason != hold_note_) log().warn("holding: " + reason);
+      hold_note_ = reason;
+      holding_ = true;
+      setpoint.hold(true);
+      setpoint.reason(reason);
+      return setpoint_out_.publish(std::move(setpoint));
+    }
+    if (!hold_note_.empty()) log().info("tracking again");
+    hold_note_.clear();
+    const UavCommand command =
+        uav_command(trajectory_->sample(age_s(trajectory_start_)), measured_state(), params_.controller);
+    // Back from odom into uav_pose's frame, which the setpoint frame names.
+    const Eigen::Vector3d linear = odom_from_pose_.linear().transpose() * command.linear;
+    setpoint.linear().x(linear.x());
+    setpoint.linear().y(linear.y());
+    setpoint.linear().z(linear.z());
+    setpoint.angular().z(command.yaw_rate_rps);
+    setpoint_out_.publish(std::move(setpoint));
+  }
+
+  void publish_trajectory() {
+    if (!trajectory_ || holding_) return;
+    trajectory_out_.publish(
+        trajectory_path(*trajectory_, params_.trajectory_step_s, params_.odom_frame, trajectory_start_));
+  }
+
+  UavFollowerParams params_;
+  Eigen::Isometry3d odom_from_pose_;
+  core::Output<msg::VelocitySetpoint> setpoint_out_;
+  core::Output<msg::Path> trajectory_out_;
+  core::StampedHistory<msg::Odometry> ugv_odometry_{256};
+  core::MessagePtr<msg::Odometry> pose_;
+  std::optional<core::TimeNs> last_path_;
+  std::string problem_;
+  std::unique_ptr<trajectory::Trajectory> trajectory_;
+  core::TimeNs trajectory_start_ = 0;
+  bool holding_ = true;
+  std::string hold_note_;
+};
+
+}  // namespace flisp::control
+
+FLISP_REGISTER_COMPONENT("uav/trajectory_follower", flisp::control::UavTrajectoryFollower,
+                         "UAV B-spline trajectory (eq. 40 time scaling) from paths, feed-forward PD to setpoints")

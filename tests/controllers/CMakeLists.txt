@@ -1,0 +1,11 @@
+# Tests of flisp_controllers (components/controllers): closed loops with the
+# simulator's vehicle models, saturation, hold.
+flisp_test(controllers_test
+  SOURCES ugv_controller_test.cc uav_controller_test.cc hold_decision_test.cc
+  LIBS flisp_controllers flisp_sim_ugv flisp_sim_uav LABELS controllers TIMEOUT 60)
+
+# The followers in a framework process with sim/ugv and sim/uav; DDS domains 65-69.
+flisp_test(trajectory_follower_component_test
+  SOURCES follower_component_test.cc
+  LIBS flisp_runtime flisp_test_support flisp_controllers LABELS controllers TIMEOUT 600)
+flisp_link_components(trajectory_follower_component_test)
