@@ -1,5 +1,5 @@
-// flisp bench transport|ugv|sim ...: the benchmarks of tests/bench/ and, for sim,
-// apps/flisp/sim_bench.cc. Internal:
+// flisp bench transport|ugv|sim|uav ...: the benchmarks of tests/bench/ and, for
+// sim and uav, apps/flisp/sim_bench.cc and apps/flisp/uav_bench.cc. Internal:
 // `bench transport --role sink|raw-sink` runs that benchmark's child process.
 #include <atomic>
 #include <cstdlib>
@@ -8,6 +8,7 @@
 #include "apps/flisp/commands.h"
 #include "apps/flisp/sim_bench.h"
 #include "apps/flisp/signals.h"
+#include "apps/flisp/uav_bench.h"
 #include "tests/bench/transport_bench.h"
 #include "tests/bench/ugv_bench.h"
 
@@ -19,6 +20,7 @@ const char* kUsage =
     "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]\n"
     "       flisp bench ugv [--frames N]\n"
     "       flisp bench sim [--frames N] [--world FILE]\n"
+    "       flisp bench uav [--frames N]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -40,7 +42,11 @@ const char* kUsage =
     "  sim         the simulated OS1-64 (Embree ray caster, sensor model, organized cloud) on\n"
     "              one thread: 64 x 1024 sweeps along a world's tunnel (default the 1.2 km\n"
     "              config/worlds/field_site.yaml); frames/s, rays/s, build times, p50/p99;\n"
-    "              PASS/MISS for >= 20 frames/s. `flisp bench sim --help` for its options.\n";
+    "              PASS/MISS for >= 20 frames/s. `flisp bench sim --help` for its options.\n"
+    "  uav         the FLISP UAV planner on one thread over simulated OS1-64 sweeps of six\n"
+    "              worlds (straight, people, turns, the sluice gate both ways) with the UGV\n"
+    "              planner's path: cycle median, p99, max, per stage and per scenario;\n"
+    "              PASS/MISS for a median <= 0.1 ms. `flisp bench uav --help` for its options.\n";
 
 bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
   char* end = nullptr;
@@ -88,8 +94,9 @@ int bench_command(const Args& args) {
   }
   if (args[0] == "ugv") return ugv_bench(args);
   if (args[0] == "sim") return sim_bench(args);
+  if (args[0] == "uav") return uav_bench(args);
   if (args[0] != "transport") {
-    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim\n\n"
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav\n\n"
               << kUsage;
     return kExitUsage;
   }

@@ -1,6 +1,8 @@
-// flisp plan --cloud FRAME.pcd --imu AX,AY,AZ [--params FILE.yaml] [--json OUT.json]:
+// flisp plan --cloud FRAME.pcd --imu AX,AY,AZ [--params FILE.yaml]
+//            [--uav-params FILE.yaml] [--json OUT.json]:
 // one UGV planning cycle (components/ugv_planner) on a LiDAR frame read from a
-// PCD file (components/pcd_io); the plan as JSON (plan_json.h).
+// PCD file (components/pcd_io), the UAV planner (components/uav_planner) on its
+// path and the same frame; both as JSON (plan_json.h).
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,8 @@
 #include "apps/flisp/commands.h"
 #include "apps/flisp/plan_json.h"
 #include "components/pcd_io/pcd_frame.h"
+#include "components/uav_planner/config/uav_planner_config.h"
+#include "components/uav_planner/uav_planner.h"
 #include "components/ugv_planner/config/ugv_planner_config.h"
 #include "components/ugv_planner/ugv_planner.h"
 #include "core/errors.h"
@@ -24,13 +28,15 @@ namespace {
 // Exit statuses of `flisp plan` beyond kExitOk (a path: ok or degraded),
 // kExitFailure (the JSON file could not be written) and kExitUsage.
 constexpr int kExitCloudFile = 3;     // the PCD file cannot be read or is not valid PCD
-constexpr int kExitParamsFile = 4;    // the --params file cannot be read or is invalid
+constexpr int kExitParamsFile = 4;    // a --params/--uav-params file cannot be read or is invalid
 constexpr int kExitStopped = 5;       // status stopped: sound input, no tunnel to plan in
 constexpr int kExitInvalidInput = 6;  // status invalid_input: cloud, IMU or parameters unusable
 
 const char* kUsage =
-    "usage: flisp plan --cloud FRAME.pcd --imu AX,AY,AZ [--params FILE.yaml] [--json OUT.json]\n"
-    "Plans the UGV path (FLISP, paper section IV-A) on one LiDAR frame and prints it as JSON.\n"
+    "usage: flisp plan --cloud FRAME.pcd --imu AX,AY,AZ [--params FILE.yaml]\n"
+    "                  [--uav-params FILE.yaml] [--json OUT.json]\n"
+    "Plans the UGV path (FLISP, paper section IV-A) on one LiDAR frame, the UAV path (section\n"
+    "IV-B) on that path and frame, and prints both as JSON.\n"
     "\n"
     "options:\n"
     "  --cloud FRAME.pcd  the LiDAR frame, a PCD file (v0.5-0.7) as PCL writes it: DATA ascii,\n"
@@ -47,6 +53,8 @@ const char* kUsage =
     "  --params FILE.yaml planner parameters, one YAML mapping per stage (input, attitude,\n"
     "                     binning, fit, outliers, floor_projection, obstacles; docs/ugv_planner.md);\n"
     "                     fields left out keep their defaults. Default: all defaults.\n"
+    "  --uav-params FILE.yaml  UAV planner parameters, one YAML mapping per group (reference,\n"
+    "                     safety, optimizer, gate; docs/uav_planner.md). Default: all defaults.\n"
     "  --json OUT.json    write the JSON to OUT.json and a one-line summary to stdout\n"
     "                     (default: the JSON to stdout)\n"
     "\n"
@@ -56,6 +64,8 @@ const char* kUsage =
     "  reason             one line: a summary, or what went wrong with values\n"
     "  ugv_path           [[x, y, z], ...] metres, LiDAR frame, on the floor, near to far\n"
     "                     (empty unless ok or degraded)\n"
+    "  uav_path           [[x, y, z], ...] metres, LiDAR frame: the UAV's waypoints over the UGV\n"
+    "                     path, one per metre (empty unless uav.status is ok: the UAV holds)\n"
     "  timing_ms          milliseconds per planner stage (input, attitude, binning, ...) and total\n"
     "  path_points, path_length_m   size and polyline length of ugv_path\n"
     "  attitude           roll_rad, pitch_rad, yaw_rad (the LiDAR's heading relative to the\n"
@@ -66,16 +76,24 @@ const char* kUsage =
     "                     firefly_iterations}, ...], one per obstacle cluster passed\n"
     "  pose_correction_applied, pose_transition_points (eq. 21-24), points_pruned,\n"
     "  view_reach_m       how far ahead the scan shows boundaries or floor (stage 10's input)\n"
+    "  uav                the UAV planner: status (ok|blocked|invalid_input), reason, timing_ms,\n"
+    "                     path_points, path_length_m, corridor_points, non_finite_points,\n"
+    "                     neighbour_points, projected_points (eq. 25), gate {lintel_points,\n"
+    "                     dived_waypoints, lowest_lintel_height_m, lowest_waypoint_height_m,\n"
+    "                     first_station_m, last_station_m}, optimizer {sweeps, moves,\n"
+    "                     evaluations, min_clearance_m}\n"
     "  input              cloud, encoding, rows, cols, organized, points, finite_points,\n"
-    "                     xyz_type, fields, viewpoint, load_ms, specific_force_mps2, params\n"
+    "                     xyz_type, fields, viewpoint, load_ms, specific_force_mps2, params,\n"
+    "                     uav_params\n"
     "  Numbers that are not finite are null.\n"
     "\n"
-    "exit status:\n"
+    "exit status: (the UGV plan's; the UAV's verdict is uav.status)\n"
     "  0  a path was planned (status ok or degraded)\n"
     "  1  the --json file could not be written, or an internal error\n"
     "  2  usage: unknown or repeated option, missing --cloud or --imu, malformed --imu\n"
     "  3  the PCD file does not exist, is a directory, cannot be read or is not valid PCD\n"
-    "  4  the --params file cannot be read or holds an unknown or invalid parameter\n"
+    "  4  the --params or --uav-params file cannot be read or holds an unknown or invalid\n"
+    "     parameter\n"
     "  5  status stopped (the JSON is still written)\n"
     "  6  status invalid_input, e.g. a PCD file of 0 points, a zero or absurd --imu vector\n"
     "     (the JSON is still written)\n";
@@ -84,13 +102,15 @@ struct PlanOptions {
   std::string cloud;
   std::string imu;
   std::string params;
+  std::string uav_params;
   std::string json;
 };
 
 int usage_error(const std::string& message) {
   std::cerr << "flisp plan: " << message
             << "\nusage: flisp plan --cloud FRAME.pcd --imu AX,AY,AZ [--params FILE.yaml] "
-               "[--json OUT.json]\n('flisp plan --help' describes everything)\n";
+               "[--uav-params FILE.yaml] [--json OUT.json]\n('flisp plan --help' describes "
+               "everything)\n";
   return kExitUsage;
 }
 
@@ -101,6 +121,7 @@ std::string parse_options(const Args& args, PlanOptions& options) {
     std::string* target = arg == "--cloud"    ? &options.cloud
                           : arg == "--imu"    ? &options.imu
                           : arg == "--params" ? &options.params
+                          : arg == "--uav-params" ? &options.uav_params
                           : arg == "--json"   ? &options.json
                                               : nullptr;
     if (target == nullptr) return "unknown argument '" + arg + "'";
@@ -192,6 +213,16 @@ int plan_command(const Args& args) {
     }
   }
 
+  uav::UavPlannerParams uav_params;
+  if (!options.uav_params.empty()) {
+    try {
+      uav_params = uav::load_uav_planner_params(options.uav_params);
+    } catch (const core::ConfigError& error) {
+      std::cerr << "flisp plan: " << error.what() << "\n";
+      return kExitParamsFile;
+    }
+  }
+
   const auto load_start = std::chrono::steady_clock::now();
   pcd::PcdFrame frame;
   try {
@@ -209,8 +240,14 @@ int plan_command(const Args& args) {
   }
 
   const ugv::UgvPlan plan = ugv::plan(frame.view(), force, params);
-  const std::string json =
-      plan_json(plan, PlanInput{options.cloud, &frame, load_time.count(), force, options.params});
+  // The UAV over the UGV path in the same frame; up is against gravity, i.e. along
+  // the specific force (a zero force is refused by the UGV planner: no path, the UAV holds).
+  const Eigen::Vector3d up = force.norm() > 0.0 ? Eigen::Vector3d(force.normalized())
+                                                : Eigen::Vector3d::UnitZ();
+  const uav::UavPlan uav_plan = uav::plan(plan.path_m, frame.view(), up, uav_params);
+  const std::string json = plan_json(plan, uav_plan,
+                                     PlanInput{options.cloud, &frame, load_time.count(), force,
+                                               options.params, options.uav_params});
   if (options.json.empty()) {
     std::cout << json << std::flush;
   } else {
@@ -223,9 +260,11 @@ int plan_command(const Args& args) {
       return kExitFailure;
     }
     std::cout << ugv::to_string(plan.status) << ": " << plan.path_m.size() << " path points over "
-              << path_length_m(plan) << " m, planned in "
-              << ugv::stage_duration_ms(plan.timings, "total") << " ms; JSON written to "
-              << options.json << "\n";
+              << path_length_m(plan.path_m) << " m, planned in "
+              << ugv::stage_duration_ms(plan.timings, "total") << " ms; UAV "
+              << uav::to_string(uav_plan.status) << ": " << uav_plan.path_m.size()
+              << " waypoints in " << ugv::stage_duration_ms(uav_plan.timings, "total")
+              << " ms; JSON written to " << options.json << "\n";
   }
   const int status = exit_status(plan.status);
   if (status != kExitOk) {

@@ -46,23 +46,48 @@ class ObjectLines {
   std::string out_;
 };
 
-std::string path_json(const ugv::UgvPlan& plan) {
-  if (plan.path_m.empty()) return "[]";
+std::string path_json(const std::vector<Eigen::Vector3d>& path) {
+  if (path.empty()) return "[]";
   std::string out = "[\n";
-  for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
-    const Eigen::Vector3d& p = plan.path_m[i];
-    out += "    " + vector3(p.x(), p.y(), p.z()) + (i + 1 < plan.path_m.size() ? ",\n" : "\n");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Eigen::Vector3d& p = path[i];
+    out += "    " + vector3(p.x(), p.y(), p.z()) + (i + 1 < path.size() ? ",\n" : "\n");
   }
   return out + "  ]";
 }
 
-std::string timing_json(const ugv::UgvPlan& plan) {
+std::string timing_json(const ugv::StageTimings& timings) {
   std::string out = "{";
-  for (std::size_t i = 0; i < plan.timings.size(); ++i) {
-    out += (i ? ", " : "") + text(plan.timings[i].stage) + ": " +
-           number(plan.timings[i].duration_ms);
+  for (std::size_t i = 0; i < timings.size(); ++i) {
+    out += (i ? ", " : "") + text(timings[i].stage) + ": " + number(timings[i].duration_ms);
   }
   return out + "}";
+}
+
+// The UAV planner's verdict and what its stages found (its path is "uav_path").
+std::string uav_json(const uav::UavPlan& plan) {
+  const uav::GateDive& g = plan.gate;
+  ObjectLines lines("    ");
+  lines.add("status", text(uav::to_string(plan.status)))
+      .add("reason", text(plan.reason))
+      .add("timing_ms", timing_json(plan.timings))
+      .add("path_points", number(std::uint64_t{plan.path_m.size()}))
+      .add("path_length_m", number(path_length_m(plan.path_m)))
+      .add("corridor_points", number(std::uint64_t{plan.corridor_points}))
+      .add("non_finite_points", number(std::uint64_t{plan.non_finite_points}))
+      .add("neighbour_points", number(std::uint64_t{plan.neighbour_points}))
+      .add("projected_points", number(std::uint64_t{plan.projected_points}))
+      .add("gate", "{\"lintel_points\": " + number(std::uint64_t{g.lintel_points}) +
+                       ", \"dived_waypoints\": " + number(std::uint64_t{g.dived_waypoints}) +
+                       ", \"lowest_lintel_height_m\": " + number(g.lowest_lintel_height_m) +
+                       ", \"lowest_waypoint_height_m\": " + number(g.lowest_waypoint_height_m) +
+                       ", \"first_station_m\": " + number(g.first_station_m) +
+                       ", \"last_station_m\": " + number(g.last_station_m) + "}")
+      .add("optimizer", "{\"sweeps\": " + number(std::uint64_t{plan.optimizer.sweeps}) +
+                            ", \"moves\": " + number(std::uint64_t{plan.optimizer.moves}) +
+                            ", \"evaluations\": " + number(std::uint64_t{plan.optimizer.evaluations}) +
+                            ", \"min_clearance_m\": " + number(plan.optimizer.min_clearance_m) + "}");
+  return lines.close("  ");
 }
 
 std::string attitude_json(const ugv::UgvPlan& plan) {
@@ -112,28 +137,29 @@ std::string input_json(const PlanInput& input) {
   }
   const Eigen::Vector3d& f = input.specific_force_mps2;
   lines.add("specific_force_mps2", vector3(f.x(), f.y(), f.z()))
-      .add("params", input.params_file.empty() ? "null" : text(input.params_file));
+      .add("params", input.params_file.empty() ? "null" : text(input.params_file))
+      .add("uav_params", input.uav_params_file.empty() ? "null" : text(input.uav_params_file));
   return lines.close("  ");
 }
 
 }  // namespace
 
-double path_length_m(const ugv::UgvPlan& plan) {
+double path_length_m(const std::vector<Eigen::Vector3d>& path) {
   double length = 0.0;
-  for (std::size_t i = 1; i < plan.path_m.size(); ++i) {
-    length += (plan.path_m[i] - plan.path_m[i - 1]).norm();
-  }
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
   return length;
 }
 
-std::string plan_json(const ugv::UgvPlan& plan, const PlanInput& input) {
+std::string plan_json(const ugv::UgvPlan& plan, const uav::UavPlan& uav_plan,
+                      const PlanInput& input) {
   ObjectLines lines("  ");
   lines.add("status", text(ugv::to_string(plan.status)))
       .add("reason", text(plan.reason))
-      .add("ugv_path", path_json(plan))
-      .add("timing_ms", timing_json(plan))
+      .add("ugv_path", path_json(plan.path_m))
+      .add("uav_path", path_json(uav_plan.path_m))
+      .add("timing_ms", timing_json(plan.timings))
       .add("path_points", number(std::uint64_t{plan.path_m.size()}))
-      .add("path_length_m", number(path_length_m(plan)))
+      .add("path_length_m", number(path_length_m(plan.path_m)))
       .add("attitude", attitude_json(plan))
       .add("tunnel_diameter_m", number(plan.tunnel_diameter_m))
       .add("tunnel_diameter_estimated", boolean(plan.tunnel_diameter_estimated))
@@ -147,6 +173,7 @@ std::string plan_json(const ugv::UgvPlan& plan, const PlanInput& input) {
       .add("pose_transition_points", number(std::uint64_t{plan.pose_transition_points}))
       .add("points_pruned", number(std::uint64_t{plan.points_pruned}))
       .add("view_reach_m", number(plan.view_reach_m))
+      .add("uav", uav_json(uav_plan))
       .add("input", input_json(input));
   return lines.close("") + "\n";
 }

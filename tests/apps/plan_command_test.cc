@@ -76,8 +76,9 @@ std::string write_scan(const flisp::ugv::test::TunnelScan& s, PcdEncoding encodi
   return path;
 }
 
-std::vector<Eigen::Vector3d> path_points(const std::string& json) {
-  const std::size_t start = json.find("\"ugv_path\": [");
+std::vector<Eigen::Vector3d> path_points(const std::string& json,
+                                        const std::string& key = "ugv_path") {
+  const std::size_t start = json.find("\"" + key + "\": [");
   const std::size_t end = json.find("\n  ]", start);
   REQUIRE(start != std::string::npos);
   const std::string block = json.substr(start, end == std::string::npos ? 0 : end - start);
@@ -145,6 +146,55 @@ TEST_CASE("without --json the JSON goes to stdout; an unorganized scan plans too
   CHECK(r.err.empty());
   check_tunnel_plan(r.out);
   CHECK_THAT(r.out, Contains("\"organized\": false"));
+}
+
+TEST_CASE("uav_path: the UAV's waypoints 5 m above the floor over the UGV path", "[plan]") {
+  const std::string cloud = write_scan(scan(), PcdEncoding::binary, "uav.pcd");
+  const Result r = run_plan({"--cloud", cloud, "--imu", imu_text(scan().specific_force_mps2())});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("\"uav\": {\n    \"status\": \"ok\""));
+  for (const char* key : {"\"corridor_points\": ", "\"gate\": {\"lintel_points\": ",
+                          "\"optimizer\": {\"sweeps\": ", "\"min_clearance_m\": ",
+                          "\"uav_params\": null"}) {
+    CHECK_THAT(r.out, Contains(key));
+  }
+  const std::vector<Eigen::Vector3d> ugv = path_points(r.out);
+  const std::vector<Eigen::Vector3d> uav = path_points(r.out, "uav_path");
+  REQUIRE(ugv.size() >= 2);
+  // One waypoint a metre along the ~50 m UGV path, from its first to its last point.
+  CHECK(uav.size() == Approx(50).margin(2));
+  CHECK(uav.front().x() == Approx(ugv.front().x()).margin(1e-6));
+  CHECK(uav.back().x() == Approx(ugv.back().x()).margin(1e-6));
+  for (const Eigen::Vector3d& p : uav) {
+    CHECK(p.y() == Approx(0.0).margin(0.1));
+    CHECK(p.z() == Approx(-1.2 + 5.0).margin(0.1));
+  }
+}
+
+TEST_CASE("--uav-params: a valid file applies, an unknown key is exit 4", "[plan]") {
+  const std::string cloud = write_scan(scan(), PcdEncoding::binary, "uav.pcd");
+  const std::string params = dir() + "/uav.yaml";
+  pcd_test::write_bytes(params, "reference:\n  desired_height_m: 4.0\n");
+  const Result ok = run_plan({"--cloud", cloud, "--imu", imu_text(scan().specific_force_mps2()),
+                              "--uav-params", params});
+  REQUIRE(ok.status == 0);
+  const std::vector<Eigen::Vector3d> uav = path_points(ok.out, "uav_path");
+  REQUIRE(!uav.empty());
+  CHECK(uav.front().z() == Approx(-1.2 + 4.0).margin(0.1));
+  CHECK_THAT(ok.out, Contains("\"uav_params\": \"" + params + "\""));
+  pcd_test::write_bytes(params, "safety:\n  r_save_m: 1.0\n");
+  const Result bad = run_plan({"--cloud", cloud, "--imu", imu_text(scan().specific_force_mps2()),
+                               "--uav-params", params});
+  CHECK(bad.status == 4);
+  CHECK_THAT(bad.err, Contains("r_save_m"));
+}
+
+TEST_CASE("no UGV path (invalid_input): uav_path is empty, the UAV holds", "[plan]") {
+  const std::string cloud = write_scan(scan(), PcdEncoding::binary, "uav.pcd");
+  const Result r = run_plan({"--cloud", cloud, "--imu", "0,0,0"});
+  CHECK(r.status == 6);
+  CHECK_THAT(r.out, Contains("\"uav_path\": []"));
+  CHECK_THAT(r.out, Contains("\"reason\": \"UAV holds: the UGV path has 0 points"));
 }
 
 TEST_CASE("--params: a file that fixes the diameter, a missing one, an unknown key", "[plan]") {
@@ -250,6 +300,8 @@ TEST_CASE("command-line errors: exit 2 and what is wrong", "[plan]") {
       {{"--cloud", cloud, "--imu", "0,0,9.81", "--cloud", cloud}, "--cloud given twice"},
       {{"--cloud", cloud, "--imu", "0,0,9.81", "--frobnicate"}, "unknown argument '--frobnicate'"},
       {{"--cloud", cloud, "--imu"}, "--imu needs a value"},
+      {{"--cloud", cloud, "--imu", "0,0,9.81", "--uav-params", "a", "--uav-params", "b"},
+       "--uav-params given twice"},
   };
   for (const Case& c : cases) {
     INFO(c.message);
@@ -260,7 +312,8 @@ TEST_CASE("command-line errors: exit 2 and what is wrong", "[plan]") {
   const Result help = run_plan({"--help"});
   CHECK(help.status == 0);
   for (const char* topic : {"binary_compressed", "x forward, y left, z up", "ugv_path",
-                            "timing_ms", "exit status:", "invalid_input"}) {
+                            "uav_path", "--uav-params", "timing_ms", "exit status:",
+                            "invalid_input"}) {
     CHECK_THAT(help.out, Contains(topic));
   }
   CHECK(run_plan({}).status == 2);

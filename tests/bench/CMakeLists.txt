@@ -14,3 +14,7 @@ add_test(NAME bench_sim_quick COMMAND flisp bench sim --frames 20
   --world ${PROJECT_SOURCE_DIR}/config/worlds/field_site.yaml)
 set_tests_properties(bench_sim_quick PROPERTIES TIMEOUT 120 LABELS bench
   PASS_REGULAR_EXPRESSION "bench sim: complete")
+add_test(NAME bench_uav_quick COMMAND flisp bench uav --frames 500)
+set_tests_properties(bench_uav_quick PROPERTIES TIMEOUT 120 LABELS bench
+  ENVIRONMENT "FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  PASS_REGULAR_EXPRESSION "bench uav: complete, 500 cycles, 6 scenarios")

@@ -1,0 +1,178 @@
+#include "apps/flisp/uav_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/uav_planner/uav_planner.h"
+#include "tests/bench/bench_machine.h"
+#include "tests/uav_planner/sim_frames.h"
+
+namespace flisp::apps {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const char* kUsage =
+    "usage: flisp bench uav [--frames N]\n"
+    "  the FLISP UAV planner on one thread over simulated OS1-64 sweeps (64 x 1024) of six\n"
+    "  worlds (straight, people, left turn, consecutive curves, sluice gate both ways), four\n"
+    "  stations each, with the UGV planner's path on each sweep (made before timing). Prints\n"
+    "  per-cycle median, p99 and max, the per-stage medians, per-scenario medians and\n"
+    "  statuses, and PASS/MISS for a median <= 0.1 ms.\n"
+    "options:\n"
+    "  --frames N    planning cycles measured, round robin over the sweeps (default 5000),\n"
+    "                after 200 warm-up cycles. World files from the working directory or\n"
+    "                $FLISP_SOURCE_DIR.\n";
+
+constexpr double kTargetMedianMs = 0.1;
+constexpr int kWarmupCycles = 200;
+
+struct Scenario {
+  const char* name;
+  const char* world;
+  double first_station_m;  // the four sweeps: first + 0, 3, 6, 9 m along the heading
+  bool reverse;            // facing back towards station 0
+};
+
+const Scenario kScenarios[] = {
+    {"straight", "config/worlds/straight.yaml", 20.0, false},
+    {"people", "config/worlds/straight_several_people.yaml", 20.0, false},
+    {"left turn", "config/worlds/left_turn.yaml", 20.0, false},
+    {"consecutive curves", "config/worlds/consecutive_curves.yaml", 20.0, false},
+    {"sluice gate", "config/worlds/sluice_gate.yaml", 36.0, false},
+    {"sluice gate reverse", "config/worlds/sluice_gate_reverse.yaml", 84.0, true},
+};
+
+struct Sweep {
+  std::size_t scenario;
+  uav::test::SimWorld::Frame frame;
+};
+
+std::string world_path(const std::string& relative) {
+  if (std::ifstream(relative).good()) return relative;
+  return uav::test::source_path(relative);
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()))];
+}
+
+std::string fixed(double value, int digits) {
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(digits) << value;
+  return text.str();
+}
+
+int run(uint64_t frames) {
+  std::vector<Sweep> sweeps;
+  for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
+    const Scenario& scenario = kScenarios[s];
+    const uav::test::SimWorld world(world_path(scenario.world));
+    for (int k = 0; k < 4; ++k) {
+      const double station = scenario.first_station_m + (scenario.reverse ? -3.0 : 3.0) * k;
+      sweeps.push_back({s, world.scan(station, scenario.reverse ? M_PI : 0.0, 1 + k)});
+    }
+  }
+  const uav::UavPlannerParams params;
+  uav::UavPlanner planner(params);
+  std::vector<double> total_ms;
+  std::map<std::string, std::vector<double>> stage_ms;
+  std::vector<std::string> stage_order;
+  std::vector<std::vector<double>> scenario_ms(std::size(kScenarios));
+  std::vector<std::map<std::string, int>> scenario_status(std::size(kScenarios));
+  for (uint64_t i = 0; i < frames + kWarmupCycles; ++i) {
+    const Sweep& sweep = sweeps[i % sweeps.size()];
+    const ugv::CloudView view = sweep.frame.view();
+    const auto start = Clock::now();
+    const uav::UavPlan plan = planner.plan(sweep.frame.ugv.path_m, view, Eigen::Vector3d::UnitZ());
+    const double elapsed = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    if (i < kWarmupCycles) continue;
+    total_ms.push_back(elapsed);
+    scenario_ms[sweep.scenario].push_back(elapsed);
+    ++scenario_status[sweep.scenario][uav::to_string(plan.status)];
+    for (const ugv::StageTiming& t : plan.timings) {
+      if (t.stage == "total") continue;
+      if (!stage_ms.count(t.stage)) stage_order.push_back(t.stage);
+      stage_ms[t.stage].push_back(t.duration_ms);
+    }
+  }
+
+  std::ifstream loadavg("/proc/loadavg");
+  std::string load1, load5, load15;
+  loadavg >> load1 >> load5 >> load15;
+  const double median = quantile(total_ms, 0.5);
+  std::cout << "# flisp bench uav\n\n- " << bench::utc_now() << ", " << bench::machine_text()
+            << ", load average " << load1 << " " << load5 << " " << load15 << "\n- "
+            << sweeps.size() << " simulated OS1-64 sweeps (" << std::size(kScenarios)
+            << " worlds x 4 stations), " << frames << " cycles on one thread after "
+            << kWarmupCycles << " warm-up cycles; per cycle: uav::UavPlanner::plan() on the UGV "
+            << "planner's path and the sweep\n\n"
+            << "| measure | median | p99 | max |\n|---|---|---|---|\n"
+            << "| cycle | " << fixed(median, 4) << " ms | " << fixed(quantile(total_ms, 0.99), 4)
+            << " ms | " << fixed(*std::max_element(total_ms.begin(), total_ms.end()), 4) << " ms |\n";
+  for (const std::string& stage : stage_order) {
+    const std::vector<double>& v = stage_ms[stage];
+    std::cout << "| " << stage << " | " << fixed(quantile(v, 0.5), 4) << " ms | "
+              << fixed(quantile(v, 0.99), 4) << " ms | "
+              << fixed(*std::max_element(v.begin(), v.end()), 4) << " ms |\n";
+  }
+  std::cout << "\n| scenario | median | p99 | statuses |\n|---|---|---|---|\n";
+  for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
+    std::string statuses;
+    for (const auto& [status, count] : scenario_status[s]) {
+      statuses += (statuses.empty() ? "" : ", ") + status + " " + std::to_string(count);
+    }
+    std::cout << "| " << kScenarios[s].name << " | " << fixed(quantile(scenario_ms[s], 0.5), 4)
+              << " ms | " << fixed(quantile(scenario_ms[s], 0.99), 4) << " ms | " << statuses
+              << " |\n";
+  }
+  std::cout << "\n## Target\n\n| target | measured | |\n|---|---|---|\n"
+            << "| median <= " << kTargetMedianMs << " ms per cycle | " << fixed(median, 4)
+            << " ms | " << (median <= kTargetMedianMs ? "PASS" : "MISS") << " |\n\n"
+            << "bench uav: complete, " << frames << " cycles, " << std::size(kScenarios)
+            << " scenarios\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+int uav_bench(const Args& args) {
+  uint64_t frames = 5000;
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::cout << kUsage;
+      return kExitOk;
+    } else if (args[i] == "--frames" && i + 1 < args.size()) {
+      char* end = nullptr;
+      const std::string& text = args[++i];
+      const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+      if (text.empty() || text[0] == '-' || *end != '\0' || value < 1 || value > 100'000'000) {
+        std::cerr << "flisp bench: --frames '" << text << "' must be an integer 1..100000000\n";
+        return kExitUsage;
+      }
+      frames = value;
+    } else {
+      std::cerr << "flisp bench: unexpected argument '" << args[i] << "'\n\n" << kUsage;
+      return kExitUsage;
+    }
+  }
+  try {
+    return run(frames);
+  } catch (const std::exception& error) {
+    std::cerr << "flisp bench uav: " << error.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace flisp::apps

@@ -1,0 +1,64 @@
+// The obstacle search's index: a uniform 2D grid, seen from above (level
+// coordinates), over the band around the reference path. Each cell within reach
+// of the path holds the path segment nearest its centre, so one lookup per cloud
+// point both rejects points far from the path and tells near which segment (and
+// so at which station) a kept point lies. Built by rasterising each segment's
+// inflated bounding box: O(segments x cells per segment), no per-frame kd-tree.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "components/uav_planner/reference_paths.h"
+
+namespace flisp::uav {
+
+class PathGrid {
+ public:
+  /// Cells of `cell_m` covering every point within `reach_m` (horizontally) of the
+  /// floor polyline of `reference` (a cell is kept when its centre is within
+  /// reach_m plus half its diagonal of a segment).
+  void build(const ReferencePaths& reference, double reach_m, double cell_m);
+
+  /// The segment nearest the cell holding `level_ab` (level a, b coordinates), or
+  /// -1 when the cell is out of reach.
+  int segment_at(float a, float b) const {
+    const float fx = (a - origin_a_) * inverse_cell_;
+    const float fy = (b - origin_b_) * inverse_cell_;
+    // Also false for NaN.
+    if (!(fx >= 0.0f && fy >= 0.0f && fx < static_cast<float>(cols_) && fy < static_cast<float>(rows_))) {
+      return -1;
+    }
+    return cells_[static_cast<std::size_t>(fy) * cols_ + static_cast<std::size_t>(fx)];
+  }
+
+  /// Horizontal distance from (a, b) to the floor segment `segment` (level coordinates).
+  float horizontal_distance(std::int32_t segment, float a, float b) const {
+    const Segment2& s = segments_[static_cast<std::size_t>(segment)];
+    const float pa = a - s.a0, pb = b - s.b0;
+    float t = s.length_sq > 0.0f ? (pa * s.da + pb * s.db) / s.length_sq : 0.0f;
+    t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+    const float ea = pa - t * s.da, eb = pb - t * s.db;
+    return std::sqrt(ea * ea + eb * eb);
+  }
+
+  const Eigen::Vector3d& e1() const { return e1_; }
+  const Eigen::Vector3d& e2() const { return e2_; }
+
+ private:
+  Eigen::Vector3d e1_ = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d e2_ = Eigen::Vector3d::UnitY();
+  float origin_a_ = 0.0f, origin_b_ = 0.0f, inverse_cell_ = 1.0f;
+  std::size_t cols_ = 0, rows_ = 0;
+  std::vector<std::int32_t> cells_;
+  struct Segment2 {
+    float a0, b0, da, db, length_sq;
+  };
+  std::vector<Segment2> segments_;
+  std::vector<float> best_;  // squared distance of each cell's segment (build only)
+};
+
+}  // namespace flisp::uav

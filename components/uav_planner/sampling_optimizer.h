@@ -1,0 +1,42 @@
+// Dynamic-sampling iterative path optimisation, eq. (26)-(35) (paper IV-B). For
+// each waypoint, candidates on the polar ring of eq. (26) around it; the one of
+// least cost J (eq. (27), cost_terms.h) replaces it (eq. (34)); the ring shrinks
+// when a sweep improves nothing; the path is the sequence of the best points
+// (eq. (35)). Constraints kept by every candidate: within the communication
+// sphere of eq. (25) and at the waypoint's station and height (see below).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "components/uav_planner/reference_paths.h"
+#include "components/uav_planner/segment_neighbours.h"
+#include "components/uav_planner/uav_planner_params.h"
+
+namespace flisp::uav {
+
+struct OptimizerReport {
+  std::size_t sweeps = 0;       ///< passes over the waypoints
+  std::size_t moves = 0;        ///< candidates that replaced a waypoint
+  std::size_t evaluations = 0;  ///< candidates whose cost was computed
+  /// The least distance from any segment to a corridor point after optimising
+  /// (+infinity when no point is near any segment).
+  double min_clearance_m = 0.0;
+};
+
+/// The candidates of eq. (26) for one waypoint: zeta_0 + r_sp (cos t_k, sin t_k, 0)
+/// in the horizontal plane (tangent, lateral), t_k = 2 pi k / samples, projected
+/// onto the waypoint's cross-section plane (the along-path part removed), so each
+/// waypoint keeps its station. Returns the lateral offsets r_sp sin t_k.
+void polar_candidate_offsets(double sample_radius_m, std::size_t samples, std::vector<double>& out);
+
+/// Optimises `waypoints` (one per reference point; Gamma_initial after the gate
+/// stage) in place. Safety (eq. (28)): a candidate whose adjacent segments pass
+/// closer than r_safe to a point is taken only if it violates less than the
+/// waypoint where it is; among the rest the least J wins.
+OptimizerReport optimise_path(const ReferencePaths& reference, const SegmentNeighbours& neighbours,
+                              const UavPlannerParams& params, std::vector<Eigen::Vector3d>& waypoints);
+
+}  // namespace flisp::uav

@@ -1,0 +1,167 @@
+#include "components/uav_planner/uav_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "components/uav_planner/corridor_points.h"
+#include "components/uav_planner/initial_path.h"
+
+namespace flisp::uav {
+
+namespace {
+
+// Cells of the path grid: fine enough that its reach rounds up by at most 0.7 m.
+constexpr double kGridCellM = 1.0;
+
+// The final check: every constraint the stages promise, on the finished path.
+std::string check_constraints(const ReferencePaths& reference, const std::vector<Eigen::Vector3d>& path,
+                              const UavPlannerParams& params, double min_clearance_m) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const ReferencePoint& ref = reference.points[i];
+    const double from_ugv = (path[i] - ref.lowest).norm();
+    if (from_ugv > params.reference.comm_radius_m + 1e-6) {
+      out << "waypoint " << i << " is " << from_ugv << " m from P_lowest, outside the "
+          << params.reference.comm_radius_m << " m communication sphere";
+      return out.str();
+    }
+    const double height = (path[i] - ref.floor).dot(reference.up);
+    if (height < params.safety.min_flight_height_m - 1e-6) {
+      out << "waypoint " << i << " is " << height << " m above the floor, below "
+          << "safety.min_flight_height_m = " << params.safety.min_flight_height_m << " m";
+      return out.str();
+    }
+  }
+  if (min_clearance_m < params.safety.r_safe_m) {
+    out << "no path keeps r_safe = " << params.safety.r_safe_m
+        << " m from the obstacles: the best passes " << min_clearance_m << " m from a point";
+    return out.str();
+  }
+  return "";
+}
+
+}  // namespace
+
+const char* to_string(UavPlanStatus status) {
+  switch (status) {
+    case UavPlanStatus::ok: return "ok";
+    case UavPlanStatus::blocked: return "blocked";
+    case UavPlanStatus::invalid_input: return "invalid_input";
+  }
+  return "unknown";
+}
+
+UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+             const Eigen::Vector3d& up, const UavPlannerParams& params) {
+  UavWorkspace workspace;
+  return plan_with(ugv_path, cloud, up, params, workspace);
+}
+
+UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+                  const Eigen::Vector3d& up, const UavPlannerParams& params,
+                  UavWorkspace& workspace) {
+  UavPlan plan;
+  ugv::ScopedStageTimer total(plan.timings, "total");
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "input");
+    if (const std::string bad = params.validate(); !bad.empty()) {
+      plan.reason = "parameters: " + bad;
+      return plan;
+    }
+    if (const std::string bad = cloud.check(); !bad.empty()) {
+      plan.reason = "cloud: " + bad;
+      return plan;
+    }
+    if (const std::string bad = check_ugv_path(ugv_path, up); !bad.empty()) {
+      // Too few UGV points is the UGV stopping: sound input, nothing to follow.
+      const bool holding = ugv_path.size() < 2 && up.allFinite() && up.norm() >= 1e-6;
+      plan.status = holding ? UavPlanStatus::blocked : UavPlanStatus::invalid_input;
+      plan.reason = (holding ? "UAV holds: " : "UGV path: ") + bad;
+      return plan;
+    }
+  }
+  ReferencePaths& reference = workspace.reference;
+  std::vector<Eigen::Vector3d> waypoints;
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "reference");
+    build_reference_paths(ugv_path, up, params.reference, reference);
+    initial_path(reference, params.reference.comm_radius_m, waypoints);  // eq. (25)
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+      plan.projected_points += waypoints[i] != reference.points[i].desired;
+    }
+  }
+  const SafetyParams& safety = params.safety;
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "corridor");
+    // Candidates move sideways within comm_radius_m of P_lowest and keep their
+    // height; segments see points within corridor_radius_m. The UAV's heights:
+    // from the lowest it may fly to the path's top (the gate's clearance above it
+    // counted as corridor, so that the gate stage sees its lintel).
+    const double reach = params.reference.comm_radius_m + safety.corridor_radius_m;
+    workspace.grid.build(reference, reach, kGridCellM);
+    double lowest_floor = INFINITY, top = -INFINITY;
+    for (const ReferencePoint& p : reference.points) {
+      lowest_floor = std::min(lowest_floor, p.floor.dot(reference.up));
+    }
+    for (const Eigen::Vector3d& w : waypoints) top = std::max(top, w.dot(reference.up));
+    CorridorReach band;
+    band.uav_u_min = lowest_floor + safety.min_flight_height_m;
+    band.uav_u_max = top + std::max(0.0, safety.r_safe_m + params.gate.dive_margin_m -
+                                              safety.corridor_radius_m);
+    band.lateral_reach_m = params.reference.comm_radius_m;
+    band.corridor_radius_m = safety.corridor_radius_m;
+    plan.non_finite_points =
+        gather_corridor_points(cloud, workspace.grid, reference.up, band, workspace.corridor);
+    plan.corridor_points = workspace.corridor.size();
+  }
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "gate");
+    plan_gate_dive(reference, workspace.corridor, safety, params.gate, waypoints, plan.gate);
+  }
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "neighbours");
+    workspace.neighbours.build(reference, waypoints, workspace.corridor,
+                               params.reference.comm_radius_m, safety.corridor_radius_m);
+    plan.neighbour_points = workspace.neighbours.total();
+  }
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "optimise");
+    plan.optimizer = optimise_path(reference, workspace.neighbours, params, waypoints);
+  }
+  {
+    ugv::ScopedStageTimer timer(plan.timings, "check");
+    if (const std::string bad =
+            check_constraints(reference, waypoints, params, plan.optimizer.min_clearance_m);
+        !bad.empty()) {
+      plan.status = UavPlanStatus::blocked;
+      plan.reason = bad;
+      return plan;
+    }
+  }
+  plan.status = UavPlanStatus::ok;
+  plan.path_m = std::move(waypoints);
+  std::ostringstream summary;
+  summary << plan.path_m.size() << " waypoints, " << plan.corridor_points << " corridor points, "
+          << plan.optimizer.moves << " moves in " << plan.optimizer.sweeps << " sweeps";
+  if (plan.gate.dived_waypoints > 0) {
+    summary << "; gate dive under a lintel " << plan.gate.lowest_lintel_height_m
+            << " m above the floor, stations " << plan.gate.first_station_m << "-"
+            << plan.gate.last_station_m << " m";
+  }
+  if (plan.non_finite_points > 0) summary << "; " << plan.non_finite_points << " non-finite points skipped";
+  plan.reason = summary.str();
+  return plan;
+}
+
+UavPlanner::UavPlanner(const UavPlannerParams& params) : params_(params) {
+  if (const std::string bad = params_.validate(); !bad.empty()) throw std::invalid_argument(bad);
+}
+
+UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+                         const Eigen::Vector3d& up) {
+  return plan_with(ugv_path, cloud, up, params_, workspace_);
+}
+
+}  // namespace flisp::uav

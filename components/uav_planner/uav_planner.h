@@ -1,0 +1,88 @@
+// The FLISP UAV planner (paper section IV-B) as one call: the UGV planner's final
+// path and the LiDAR cloud in, the UAV's waypoints out.
+//
+// Stages (docs/uav_planner.md): reference paths P_lowest and P_h, the initial path
+// of eq. (25), the corridor points, the sluice-gate dive and recovery, the
+// per-segment obstacle search, the dynamic-sampling optimisation of eq. (26)-(35)
+// and a final check of every constraint.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "components/uav_planner/corridor_points.h"
+#include "components/uav_planner/gate_dive.h"
+#include "components/uav_planner/path_grid.h"
+#include "components/uav_planner/reference_paths.h"
+#include "components/uav_planner/sampling_optimizer.h"
+#include "components/uav_planner/segment_neighbours.h"
+#include "components/uav_planner/uav_planner_params.h"
+#include "components/ugv_planner/cloud_view.h"
+#include "components/ugv_planner/stage_timer.h"
+
+namespace flisp::uav {
+
+enum class UavPlanStatus {
+  ok,            ///< a path that keeps every constraint
+  blocked,       ///< sound input, no safe path (no UGV path, a gate too low, no clearance)
+  invalid_input  ///< the UGV path, the up direction, the cloud or the parameters are unusable
+};
+const char* to_string(UavPlanStatus status);
+
+struct UavPlan {
+  UavPlanStatus status = UavPlanStatus::invalid_input;
+  /// A one-line summary for ok, else what went wrong with values.
+  std::string reason;
+  /// UAV waypoints in the LiDAR frame, one per reference sample, near to far.
+  /// Empty unless ok (the UAV holds).
+  std::vector<Eigen::Vector3d> path_m;
+
+  std::size_t corridor_points = 0;   ///< cloud points in the corridor band (corridor_points.h)
+  std::size_t non_finite_points = 0; ///< cloud points skipped for a NaN/inf coordinate
+  std::size_t neighbour_points = 0;  ///< points kept for the segments (eq. (28) search)
+  std::size_t projected_points = 0;  ///< eq. (25): P_h points moved onto the sphere
+  GateDive gate;
+  OptimizerReport optimizer;
+  /// "input", "reference", "corridor", "gate", "neighbours", "optimise", "check",
+  /// "total", in milliseconds.
+  ugv::StageTimings timings;
+};
+
+/// Buffers one cycle reuses from the one before.
+struct UavWorkspace {
+  ReferencePaths reference;
+  PathGrid grid;
+  std::vector<CorridorPoint> corridor;
+  SegmentNeighbours neighbours;
+};
+
+/// Plans the UAV path over `ugv_path` (the UGV planner's final path, LiDAR frame,
+/// on the floor, near to far) in `cloud` (the same frame). `up`: the direction
+/// against gravity in that frame (+z when the LiDAR is level). Never throws on bad
+/// data or parameters.
+UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+             const Eigen::Vector3d& up, const UavPlannerParams& params);
+
+/// plan() with the caller's workspace (no allocation once it has grown).
+UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+                  const Eigen::Vector3d& up, const UavPlannerParams& params,
+                  UavWorkspace& workspace);
+
+/// One planner per stream of frames: validated parameters and a workspace.
+class UavPlanner {
+ public:
+  /// Throws std::invalid_argument with UavPlannerParams::validate()'s message.
+  explicit UavPlanner(const UavPlannerParams& params);
+  UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+               const Eigen::Vector3d& up);
+  const UavPlannerParams& params() const { return params_; }
+
+ private:
+  UavPlannerParams params_;
+  UavWorkspace workspace_;
+};
+
+}  // namespace flisp::uav

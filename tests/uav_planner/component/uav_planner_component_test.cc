@@ -1,0 +1,197 @@
+// uav/flisp_planner hosted by the framework in one process: a feeder publishes a
+// simulated sluice-gate cloud and a UGV path stamped like it, a sink keeps the UAV
+// paths and statuses. DDS domains 60-64.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/clock.h"
+#include "core/component.h"
+#include "core/component_registry.h"
+#include "core/deployment.h"
+#include "core/runtime/process.h"
+#include "flisp/msg/path.h"
+#include "flisp/msg/planner_status.h"
+#include "flisp/msg/point_cloud.h"
+#include "tests/support/child_process.h"
+#include "tests/uav_planner/sim_frames.h"
+
+namespace flisp::uav::test {
+namespace {
+
+struct Exchange {
+  std::mutex mutex;
+  std::deque<std::variant<msg::PointCloud, msg::Path>> outbox;
+  std::vector<msg::Path> paths;
+  std::vector<msg::PlannerStatus> statuses;
+  void send(std::variant<msg::PointCloud, msg::Path> m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    outbox.push_back(std::move(m));
+  }
+  std::optional<std::pair<msg::Path, msg::PlannerStatus>> result(core::TimeNs stamp) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::optional<msg::Path> path;
+    for (const msg::Path& p : paths) {
+      if (core::stamp_of(p) == stamp) path = p;
+    }
+    for (const msg::PlannerStatus& s : statuses) {
+      if (path && core::stamp_of(s) == stamp) return std::make_pair(*path, s);
+    }
+    return std::nullopt;
+  }
+};
+
+Exchange& exchange() {
+  static Exchange instance;
+  return instance;
+}
+
+// Publishes the queued messages in order, one every 5 ms.
+class UavFeeder : public core::Component {
+ public:
+  explicit UavFeeder(core::ComponentContext& context) : Component(context) {
+    cloud_ = declare_output<msg::PointCloud>("cloud");
+    path_ = declare_output<msg::Path>("ugv_path");
+    declare_timer("feed", 0.005, [this] {
+      std::optional<std::variant<msg::PointCloud, msg::Path>> next;
+      {
+        std::lock_guard<std::mutex> lock(exchange().mutex);
+        if (exchange().outbox.empty()) return;
+        next = std::move(exchange().outbox.front());
+        exchange().outbox.pop_front();
+      }
+      if (auto* cloud = std::get_if<msg::PointCloud>(&*next)) {
+        cloud_.publish(std::move(*cloud));
+      } else {
+        path_.publish(std::get<msg::Path>(std::move(*next)));
+      }
+    });
+  }
+
+ private:
+  core::Output<msg::PointCloud> cloud_;
+  core::Output<msg::Path> path_;
+};
+
+class UavSink : public core::Component {
+ public:
+  explicit UavSink(core::ComponentContext& context) : Component(context) {
+    const core::QoS queue{core::Reliability::kReliable, core::Durability::kVolatile, 50,
+                          core::WhenBusy::kQueue};
+    declare_input<msg::Path>(
+        "path",
+        [](const core::MessagePtr<msg::Path>& p) {
+          std::lock_guard<std::mutex> lock(exchange().mutex);
+          exchange().paths.push_back(*p);
+        },
+        queue);
+    declare_input<msg::PlannerStatus>(
+        "status",
+        [](const core::MessagePtr<msg::PlannerStatus>& s) {
+          std::lock_guard<std::mutex> lock(exchange().mutex);
+          exchange().statuses.push_back(*s);
+        },
+        queue);
+  }
+};
+
+std::string deployment_yaml(int domain_id) {
+  return "name: uav_planner_test\n"
+         "domain_id: " + std::to_string(domain_id) + "\n"
+         "transport: {interfaces: [127.0.0.1]}\n"
+         "processes:\n"
+         "  - name: only\n"
+         "    components:\n"
+         "      - {name: feeder, type: test/uav_feeder, remap: {cloud: lidar/points, ugv_path: ugv/path}}\n"
+         "      - name: planner\n"
+         "        type: uav/flisp_planner\n"
+         "        params: {safety: {r_safe_m: 0.8}}\n"
+         "        remap: {cloud: lidar/points, ugv_path: ugv/path, path: uav/path, status: uav/status}\n"
+         "      - {name: sink, type: test/uav_sink, remap: {path: uav/path, status: uav/status}}\n";
+}
+
+msg::Path ugv_path_message(const std::vector<Eigen::Vector3d>& points, const msg::Header& header,
+                           msg::PathStatus status, const std::string& reason) {
+  msg::Path path;
+  path.header(header);
+  path.status(status);
+  path.reason(reason);
+  for (const Eigen::Vector3d& p : points) {
+    msg::PoseStamped pose;
+    pose.header(header);
+    pose.pose().position().x(p.x());
+    pose.pose().position().y(p.y());
+    pose.pose().position().z(p.z());
+    pose.pose().orientation().w(1.0);
+    path.poses().push_back(pose);
+  }
+  return path;
+}
+
+TEST_CASE("uav/flisp_planner: a UGV path and its cloud give a UAV path under the gate; "
+          "a blocked UGV path makes the UAV hold",
+          "[uav_planner][component]") {
+  const SimWorld world("config/worlds/sluice_gate.yaml");
+  SimWorld::Frame frame = world.scan(45.0, 0.0);
+  REQUIRE(frame.ugv.path_m.size() >= 2);
+
+  const core::Deployment deployment = core::parse_deployment(deployment_yaml(60), "uav.yaml");
+  core::runtime::Process process(deployment, "only");
+  process.start();
+
+  const core::TimeNs first = core::seconds_to_ns(100.0), second = core::seconds_to_ns(100.1);
+  msg::Header header;
+  header.frame_id(frame.cloud.header().frame_id());
+  header.stamp(core::to_msg_time(first));
+  msg::PointCloud cloud = frame.cloud;
+  cloud.header(header);
+  exchange().send(cloud);
+  exchange().send(ugv_path_message(frame.ugv.path_m, header, msg::PATH_VALID, ""));
+  header.stamp(core::to_msg_time(second));
+  cloud.header(header);
+  exchange().send(cloud);
+  exchange().send(ugv_path_message({}, header, msg::PATH_BLOCKED, "blocked: a person"));
+
+  const bool arrived = flisp::test::wait_until(
+      [&] { return exchange().result(first) && exchange().result(second); }, std::chrono::seconds(20));
+  process.stop();
+  REQUIRE(arrived);
+
+  const auto [path, status] = *exchange().result(first);
+  INFO(status.reason());
+  CHECK(status.planner() == "flisp_uav");
+  CHECK(status.state() == msg::PLANNER_OK);
+  CHECK(path.status() == msg::PATH_VALID);
+  CHECK(path.header().frame_id() == "os_lidar");
+  REQUIRE(path.poses().size() > 10);
+  CHECK(status.stages().size() >= 6);
+  // 5 m above the floor at the start, lower under the gate (station 60, 15 m ahead).
+  const double floor_z = frame.floor_z_in_lidar_m;
+  CHECK(path.poses().front().pose().position().z() - floor_z == Approx(5.0).margin(0.3));
+  double lowest = INFINITY;
+  for (const msg::PoseStamped& pose : path.poses()) {
+    lowest = std::min(lowest, pose.pose().position().z() - floor_z);
+  }
+  CHECK(lowest <= 3.5 - 0.8 + 0.05);
+
+  const auto [held, held_status] = *exchange().result(second);
+  CHECK(held.status() == msg::PATH_BLOCKED);
+  CHECK(held.poses().empty());
+  CHECK(held.reason() == "UAV holds: the UGV path is blocked: blocked: a person");
+  CHECK(held_status.state() == msg::PLANNER_STOPPED);
+}
+
+}  // namespace
+}  // namespace flisp::uav::test
+
+FLISP_REGISTER_COMPONENT("test/uav_feeder", flisp::uav::test::UavFeeder,
+                         "publishes the clouds and UGV paths a test queues")
+FLISP_REGISTER_COMPONENT("test/uav_sink", flisp::uav::test::UavSink,
+                         "keeps the UAV planner's paths and statuses")

@@ -1,0 +1,113 @@
+// The dynamic-sampling optimiser (eq. (26)-(35), sampling_optimizer.h) through
+// plan(): obstacles at the UAV's altitude push it aside; it never leaves the
+// communication sphere and keeps r_safe from every point.
+#include <catch2/catch.hpp>
+
+#include "components/uav_planner/sampling_optimizer.h"
+#include "components/uav_planner/uav_planner.h"
+#include "tests/uav_planner/test_clouds.h"
+
+namespace flisp::uav::test {
+namespace {
+
+const Eigen::Vector3d kUp = Eigen::Vector3d::UnitZ();
+
+double max_sphere_distance(const UavPlan& plan) {
+  ReferencePaths reference;
+  build_reference_paths(straight_ugv_path(), kUp, ReferenceParams{}, reference);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
+    worst = std::max(worst, (plan.path_m[i] - reference.points[i].lowest).norm());
+  }
+  return worst;
+}
+
+TEST_CASE("eq. (26): the polar ring projected on the cross-section", "[uav_planner]") {
+  std::vector<double> offsets;
+  polar_candidate_offsets(1.0, 8, offsets);
+  // sin(2 pi k / 8): 0, 0.707, 1, -0.707, -1 once each.
+  REQUIRE(offsets.size() == 5);
+  std::sort(offsets.begin(), offsets.end());
+  CHECK(offsets[0] == Approx(-1.0));
+  CHECK(offsets[1] == Approx(-std::sqrt(0.5)));
+  CHECK(offsets[2] == Approx(0.0).margin(1e-12));
+  CHECK(offsets[4] == Approx(1.0));
+}
+
+TEST_CASE("an empty corridor leaves the straight path at the desired altitude", "[uav_planner]") {
+  PointSet floor;
+  for (double x = 0; x < 30; x += 0.5) floor.add(x, 0.0, kFloorZ);
+  const UavPlan plan = uav::plan(straight_ugv_path(), floor.view(), kUp, UavPlannerParams{});
+  REQUIRE(plan.status == UavPlanStatus::ok);
+  REQUIRE(plan.path_m.size() == 31);
+  for (const Eigen::Vector3d& p : plan.path_m) {
+    CHECK(p.y() == Approx(0.0).margin(1e-12));
+    CHECK(p.z() == Approx(kFloorZ + 5.0));
+  }
+  CHECK(plan.optimizer.moves == 0);
+  CHECK(plan.corridor_points == 0);
+}
+
+TEST_CASE("a pillar on the path at the UAV's altitude pushes the UAV aside", "[uav_planner]") {
+  PointSet cloud;
+  cloud.add_pillar(15.0, 0.0, 0.2, kFloorZ + 7.0);
+  const UavPlannerParams params;
+  const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, params);
+  REQUIRE(plan.status == UavPlanStatus::ok);
+  double largest_offset = 0.0;
+  for (const Eigen::Vector3d& p : plan.path_m) largest_offset = std::max(largest_offset, std::abs(p.y()));
+  CHECK(largest_offset >= params.safety.r_safe_m + 0.2 - 1e-9);
+  CHECK(min_distance_to_polyline(cloud, plan.path_m) >= params.safety.r_safe_m);
+  CHECK(max_sphere_distance(plan) <= params.reference.comm_radius_m + 1e-9);
+  CHECK(plan.optimizer.moves > 0);
+  // Far from the pillar the path is back over the UGV path.
+  CHECK(std::abs(plan.path_m.front().y()) < 1e-9);
+  CHECK(std::abs(plan.path_m.back().y()) < 1e-9);
+  // Heights are not the optimiser's to change: no dive for a pillar.
+  for (const Eigen::Vector3d& p : plan.path_m) CHECK(p.z() == Approx(kFloorZ + 5.0));
+}
+
+TEST_CASE("a person below the UAV's altitude changes nothing", "[uav_planner]") {
+  PointSet cloud;
+  cloud.add_pillar(12.0, 0.0, 0.25, kFloorZ + 1.8);  // a person on the UGV path
+  const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, UavPlannerParams{});
+  REQUIRE(plan.status == UavPlanStatus::ok);
+  CHECK(plan.optimizer.moves == 0);
+  CHECK(min_distance_to_polyline(cloud, plan.path_m) > 3.0);
+}
+
+TEST_CASE("walls of points on both sides too close: blocked, with the clearance", "[uav_planner]") {
+  // Pillars every 0.4 m across the tunnel at x = 15 leave no gap the sphere reaches.
+  PointSet cloud;
+  for (double y = -4.0; y <= 4.0; y += 0.4) cloud.add_pillar(15.0, y, 0.1, kFloorZ + 7.0);
+  const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, UavPlannerParams{});
+  CHECK(plan.status == UavPlanStatus::blocked);
+  CHECK(plan.path_m.empty());
+  CHECK(plan.reason.find("r_safe = 0.8") != std::string::npos);
+}
+
+TEST_CASE("random clutter: every ok path keeps r_safe and the sphere", "[uav_planner]") {
+  std::srand(7);
+  const UavPlannerParams params;
+  int ok = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    PointSet cloud;
+    for (int k = 0; k < 3; ++k) {
+      const double x = 3.0 + 24.0 * std::rand() / RAND_MAX;
+      const double y = -2.0 + 4.0 * std::rand() / RAND_MAX;
+      cloud.add_pillar(x, y, 0.15, kFloorZ + 4.0 + 3.0 * std::rand() / RAND_MAX);
+    }
+    const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, params);
+    if (plan.status != UavPlanStatus::ok) {
+      CHECK(plan.status == UavPlanStatus::blocked);
+      continue;
+    }
+    ++ok;
+    CHECK(min_distance_to_polyline(cloud, plan.path_m) >= params.safety.r_safe_m);
+    CHECK(max_sphere_distance(plan) <= params.reference.comm_radius_m + 1e-9);
+  }
+  CHECK(ok >= 20);
+}
+
+}  // namespace
+}  // namespace flisp::uav::test
