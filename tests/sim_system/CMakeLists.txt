@@ -9,3 +9,8 @@ flisp_test(sim_deployment_test
   SOURCES sim_deployment_test.cc
   LIBS flisp_test_support LABELS sim integration TIMEOUT 300)
 add_dependencies(sim_deployment_test flisp)
+
+flisp_test(sim_every_world_test
+  SOURCES every_world_test.cc
+  LIBS flisp_uav_sim_frames flisp_sim_world flisp_path_metrics flisp_point_cloud_utils
+       flisp_test_support LABELS sim)
