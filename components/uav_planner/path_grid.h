@@ -6,6 +6,7 @@
 // inflated bounding box: O(segments x cells per segment), no per-frame kd-tree.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -43,6 +44,15 @@ class PathGrid {
     t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
     const float ea = pa - t * s.da, eb = pb - t * s.db;
     return std::sqrt(ea * ea + eb * eb);
+  }
+
+  /// The largest horizontal distance from the LiDAR origin (level a, b = 0, 0) to
+  /// any point of the grid's box: no point farther away horizontally is in reach.
+  float max_level_distance() const {
+    const float cell = 1.0f / inverse_cell_;
+    const float a_far = std::max(std::abs(origin_a_), std::abs(origin_a_ + cell * static_cast<float>(cols_)));
+    const float b_far = std::max(std::abs(origin_b_), std::abs(origin_b_ + cell * static_cast<float>(rows_)));
+    return std::sqrt(a_far * a_far + b_far * b_far);
   }
 
   const Eigen::Vector3d& e1() const { return e1_; }

@@ -10,11 +10,8 @@ void SegmentNeighbours::build(const ReferencePaths& reference,
                               const std::vector<CorridorPoint>& corridor_points,
                               double comm_radius_m, double corridor_radius_m) {
   const std::size_t segments = waypoints.size() > 1 ? waypoints.size() - 1 : 0;
-  struct Reach {
-    Eigen::Vector3f centre;
-    float radius_sq, u_lo, u_hi;
-  };
-  std::vector<Reach> reach(segments);
+  reach_.resize(segments);
+  std::vector<Reach>& reach = reach_;
   double longest = 0.0;
   for (std::size_t j = 0; j < segments; ++j) {
     const Eigen::Vector3d& l0 = reference.points[j].lowest;
@@ -53,24 +50,50 @@ void SegmentNeighbours::build(const ReferencePaths& reference,
   offsets_.assign(segments + 1, 0);
   for (const auto& [j, p] : pairs_) ++offsets_[static_cast<std::size_t>(j) + 1];
   for (std::size_t j = 0; j < segments; ++j) offsets_[j + 1] += offsets_[j];
-  points_.resize(pairs_.size());
-  std::vector<std::size_t> next(offsets_.begin(), offsets_.end() - 1);
-  for (const auto& [j, p] : pairs_) points_[next[static_cast<std::size_t>(j)]++] = p;
+  xs_.resize(pairs_.size());
+  ys_.resize(pairs_.size());
+  zs_.resize(pairs_.size());
+  next_.assign(offsets_.begin(), offsets_.end() - 1);
+  for (const auto& [j, p] : pairs_) {
+    const std::size_t k = next_[static_cast<std::size_t>(j)]++;
+    xs_[k] = p.x();
+    ys_[k] = p.y();
+    zs_[k] = p.z();
+  }
 }
 
 double SegmentNeighbours::nearest_distance(std::size_t segment, const Eigen::Vector3d& a,
                                            const Eigen::Vector3d& b) const {
-  // Squared distances in float, one square root at the end.
-  const Eigen::Vector3f af = a.cast<float>();
+  // The optimiser's inner loop (every candidate, both its segments). Squared
+  // distances in float over the coordinate arrays, one square root at the end.
+  // Four running minima instead of one: a single min is a serial dependency
+  // chain; the minimum of the same values is the same whatever the order.
+  const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()),
+              az = static_cast<float>(a.z());
   const Eigen::Vector3f ab = (b - a).cast<float>();
+  const float bx = ab.x(), by = ab.y(), bz = ab.z();
   const float length_sq = ab.squaredNorm();
-  float best = std::numeric_limits<float>::infinity();
-  for (std::size_t k = offsets_[segment]; k < offsets_[segment + 1]; ++k) {
-    const Eigen::Vector3f ae = points_[k] - af;
-    const float t = length_sq > 0.0f ? std::clamp(ae.dot(ab) / length_sq, 0.0f, 1.0f) : 0.0f;
-    best = std::min(best, (ae - t * ab).squaredNorm());
+  // The sums grouped as Eigen's 3-vector dot() and squaredNorm() group them, so
+  // that the distances are bit for bit those of the Vector3f version.
+  const auto distance_sq = [&](std::size_t k) {
+    const float ex = xs_[k] - ax, ey = ys_[k] - ay, ez = zs_[k] - az;
+    float t = length_sq > 0.0f ? (ex * bx + (ey * by + ez * bz)) / length_sq : 0.0f;
+    t = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+    const float dx = ex - t * bx, dy = ey - t * by, dz = ez - t * bz;
+    return dx * dx + (dy * dy + dz * dz);
+  };
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  float m0 = kNone, m1 = kNone, m2 = kNone, m3 = kNone;
+  std::size_t k = offsets_[segment];
+  const std::size_t end = offsets_[segment + 1];
+  for (; k + 4 <= end; k += 4) {
+    m0 = std::min(m0, distance_sq(k));
+    m1 = std::min(m1, distance_sq(k + 1));
+    m2 = std::min(m2, distance_sq(k + 2));
+    m3 = std::min(m3, distance_sq(k + 3));
   }
-  return std::sqrt(static_cast<double>(best));
+  for (; k < end; ++k) m0 = std::min(m0, distance_sq(k));
+  return std::sqrt(static_cast<double>(std::min(std::min(m0, m1), std::min(m2, m3))));
 }
 
 }  // namespace flisp::uav

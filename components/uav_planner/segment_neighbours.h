@@ -34,7 +34,7 @@ class SegmentNeighbours {
   std::size_t segments() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   /// Points kept for segment j, all segments together (a point near two segments counts twice).
   std::size_t size(std::size_t segment) const { return offsets_[segment + 1] - offsets_[segment]; }
-  std::size_t total() const { return points_.size(); }
+  std::size_t total() const { return xs_.size(); }
 
   /// Eq. (28)-(29): the distance from the segment a-b to the nearest point kept for
   /// `segment`; +infinity when none was kept.
@@ -43,8 +43,17 @@ class SegmentNeighbours {
 
  private:
   std::vector<std::size_t> offsets_;
-  std::vector<Eigen::Vector3f> points_;
-  std::vector<std::pair<std::int32_t, Eigen::Vector3f>> pairs_;  // build only
+  // The kept points, segment by segment, as coordinate arrays (the distance loop
+  // reads each coordinate contiguously).
+  std::vector<float> xs_, ys_, zs_;
+  // Build only, kept so that a long-lived planner does not reallocate them.
+  struct Reach {
+    Eigen::Vector3f centre;
+    float radius_sq, u_lo, u_hi;
+  };
+  std::vector<Reach> reach_;
+  std::vector<std::pair<std::int32_t, Eigen::Vector3f>> pairs_;
+  std::vector<std::size_t> next_;
 };
 
 }  // namespace flisp::uav

@@ -112,8 +112,10 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::Cloud
                                               safety.corridor_radius_m);
     band.lateral_reach_m = params.reference.comm_radius_m;
     band.corridor_radius_m = safety.corridor_radius_m;
-    plan.non_finite_points =
+    const CorridorScan scan =
         gather_corridor_points(cloud, workspace.grid, reference.up, band, workspace.corridor);
+    plan.non_finite_points = scan.non_finite;
+    plan.corridor_rows_skipped = scan.rows_skipped;
     plan.corridor_points = workspace.corridor.size();
   }
   {

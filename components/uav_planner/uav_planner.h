@@ -41,7 +41,10 @@ struct UavPlan {
   std::vector<Eigen::Vector3d> path_m;
 
   std::size_t corridor_points = 0;   ///< cloud points in the corridor band (corridor_points.h)
-  std::size_t non_finite_points = 0; ///< cloud points skipped for a NaN/inf coordinate
+  /// Cloud points read and skipped for a NaN/inf coordinate (rows of an organized
+  /// scan that cannot reach the corridor are not read: corridor_rows_skipped).
+  std::size_t non_finite_points = 0;
+  std::size_t corridor_rows_skipped = 0;  ///< organized rows whose beam cannot reach the band
   std::size_t neighbour_points = 0;  ///< points kept for the segments (eq. (28) search)
   std::size_t projected_points = 0;  ///< eq. (25): P_h points moved onto the sphere
   GateDive gate;
