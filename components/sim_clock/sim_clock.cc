@@ -39,6 +39,17 @@ struct SimClockParams {
             "wall-clock wait for acknowledgements before a step is forced, with a warning [s]")
         .range(0.01, 3600.0);
   }
+
+  std::string validate() const {
+    // Unpaced and unsynchronised, time would race ahead of every component
+    // (each timer then fires late and far behind the clock); only the
+    // lock-step barrier can set the pace of "as fast as possible".
+    if (real_time_factor == 0.0 && lockstep_processes.empty()) {
+      return "real_time_factor 0 (as fast as possible) needs lockstep_processes (and clock mode "
+             "lockstep); without them give a factor > 0";
+    }
+    return "";
+  }
 };
 
 class SimClock : public core::Component {
@@ -124,11 +135,19 @@ class SimClock : public core::Component {
         [&] { return !running_ || barrier_.complete(step); });
     if (!running_) return false;
     if (!done) {
-      std::string missing;
-      for (const auto& p : barrier_.missing(step)) missing += " " + p;
-      log().warn(core::cat("step ", step, " forced after ", params_.ack_timeout_s,
-                           " s: not acknowledged by", missing.empty() ? " (none)" : missing,
-                           "; samples in flight: ", barrier_.in_flight()));
+      ++forced_steps_;
+      // One line per second of wall time at most: a short ack timeout forces
+      // every step, and a line per step would drown everything else.
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_forced_report_ >= std::chrono::seconds(1)) {
+        std::string missing;
+        for (const auto& p : barrier_.missing(step)) missing += " " + p;
+        log().warn(core::cat("step ", step, " forced after ", params_.ack_timeout_s,
+                             " s: not acknowledged by", missing.empty() ? " (none)" : missing,
+                             "; samples in flight: ", barrier_.in_flight(), " (", forced_steps_,
+                             " steps forced so far)"));
+        last_forced_report_ = now;
+      }
     }
     return true;
   }
@@ -139,6 +158,8 @@ class SimClock : public core::Component {
   std::mutex mutex_;
   std::condition_variable acked_;
   bool running_ = false;
+  uint64_t forced_steps_ = 0;
+  std::chrono::steady_clock::time_point last_forced_report_{};
   std::thread thread_;
 };
 

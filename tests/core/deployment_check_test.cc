@@ -226,6 +226,15 @@ TEST_CASE("check: a clock source's acknowledgement input is fed by the framework
   CHECK_THAT(problems_of(real), Catch::Contains("flisp/clock_ack"));
 }
 
+TEST_CASE("check: an unpaced clock without lock-step is refused", "[deployment_check]") {
+  const DeploymentCheckReport report = check_deployment(deployment(
+      "      - {name: clock, type: core/sim_clock, params: {real_time_factor: 0},"
+      " remap: {clock: flisp/clock, clock_ack: flisp/clock_ack}}\n",
+      "clock: {mode: simulated}\n"));
+  CHECK_THAT(problems_of(report), Catch::Contains("real_time_factor 0 (as fast as possible) needs "
+                                                  "lockstep_processes"));
+}
+
 TEST_CASE("check: an unregistered type lists the registered ones", "[deployment_check]") {
   const DeploymentCheckReport report =
       check_deployment(deployment("      - {name: x, type: test/nothing}\n"));
