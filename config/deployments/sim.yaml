@@ -5,11 +5,14 @@
 # repository root (world paths are relative to the working directory):
 #   build/apps/flisp launch config/deployments/sim.yaml
 #   build/apps/flisp topic hz os/points --deployment config/deployments/sim.yaml
-# Faster than real time: raise clock.params.real_time_factor (0: as fast as
-# the machine goes). Lock-step (repeatable runs): clock mode lockstep and list
-# the processes in lockstep_processes (docs/simulator.md).
+#   build/apps/flisp launch config/deployments/sim.yaml --world config/worlds/left_turn.yaml
+# Faster than real time: raise clock.params.real_time_factor. Lock-step
+# (repeatable runs, or as fast as the machine goes with factor 0): clock mode
+# lockstep and list the processes in lockstep_processes (docs/simulator.md).
 name: sim
 domain_id: 44
+arguments:
+  world: {default: config/worlds/field_site.yaml, help: "world file (docs/worlds.md)"}
 clock: {mode: simulated, topic: flisp/clock}
 transport:
   interfaces: [127.0.0.1]
@@ -23,24 +26,24 @@ processes:
         remap: {clock: flisp/clock, clock_ack: flisp/clock_ack}
       - name: ugv
         type: sim/ugv
-        params: {world: config/worlds/field_site.yaml, seed: 1}
+        params: {world: "${world}", seed: 1}
         remap: {cmd_vel: ugv/cmd_vel, ground_truth: sim/ugv/ground_truth, odometry: ugv/odometry,
                 imu: os/imu, progress: sim/ugv/progress, centreline: sim/centreline,
                 collision: sim/ugv/collision}
       - name: uav
         type: sim/uav
-        params: {world: config/worlds/field_site.yaml, seed: 2}
+        params: {world: "${world}", seed: 2}
         remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth,
                 collision: sim/uav/collision}
   - name: sensors
     components:
       - name: lidar
         type: sim/os1_lidar
-        params: {world: config/worlds/field_site.yaml, columns: 1024, rate_hz: 10, seed: 3}
+        params: {world: "${world}", columns: 1024, rate_hz: 10, seed: 3}
         remap: {pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth, cloud: os/points}
       - name: gimbal
         type: sim/gimbal_rig
-        params: {world: config/worlds/field_site.yaml, seed: 4}
+        params: {world: "${world}", seed: 4}
         remap: {ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,
                 command: gimbal/command, state: gimbal/state, image: gimbal/image,
                 cloud: gimbal/points}

@@ -1,8 +1,9 @@
 // config/deployments/sim.yaml as users run it: `flisp check` accepts it, and
 // under `flisp launch` the simulated LiDAR's clouds flow at 10 Hz as
 // `flisp topic hz` sees them, along with the IMU and the vehicles' ground
-// truth. The copy the test runs differs only in its DDS domain (58) and in
-// absolute world paths, so it runs from any working directory.
+// truth. The copy the test runs differs only in its DDS domain (58); its
+// world is given as an absolute --world, so it runs from any working directory.
+// Every shipped deployment and mission passes `flisp check`.
 #include <catch2/catch.hpp>
 
 #include <signal.h>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "tests/support/child_process.h"
 
@@ -26,17 +28,18 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
-// The repository's sim.yaml on domain 58 with absolute world paths.
+// The repository's sim.yaml on domain 58 (its world is given by --world).
 std::string test_copy_of_sim_yaml(const std::string& dir) {
   std::string yaml = read_file(flisp::test::source_path("config/deployments/sim.yaml"));
   REQUIRE(std::regex_search(yaml, std::regex("\ndomain_id: [0-9]+\n")));
   yaml = std::regex_replace(yaml, std::regex("\ndomain_id: [0-9]+\n"), "\ndomain_id: 58\n");
-  yaml = std::regex_replace(yaml, std::regex("world: config/worlds/"),
-                            "world: " + flisp::test::source_path("config/worlds/"));
   const std::string file = dir + "/sim.yaml";
   flisp::test::write_file(file, yaml);
   return file;
 }
+
+// The shipped field-site world, absolute: tests do not run in the source tree.
+std::string world_option() { return flisp::test::source_path("config/worlds/field_site.yaml"); }
 
 double average_rate(const std::string& topic, const std::string& file) {
   ChildProcess hz({flisp::test::flisp_program(), "topic", "hz", topic, "--duration", "3",
@@ -55,12 +58,12 @@ TEST_CASE("the simulator deployment runs and its LiDAR data flows") {
   const std::string dir = flisp::test::make_temp_dir("flisp-sim");
   const std::string file = test_copy_of_sim_yaml(dir);
   {
-    ChildProcess check({flisp::test::flisp_program(), "check", file});
+    ChildProcess check({flisp::test::flisp_program(), "check", file, "--world", world_option()});
     const int status = check.wait_exit(60s);
     INFO("flisp check printed:\n" << check.output());
     REQUIRE(status == 0);
   }
-  ChildProcess launch({flisp::test::flisp_program(), "launch", file});
+  ChildProcess launch({flisp::test::flisp_program(), "launch", file, "--world", world_option()});
   INFO("flisp launch printed:\n" << launch.output());
   REQUIRE(flisp::test::wait_until([&] { return launch.count_matches("started [0-9]+ component") >= 2; },
                                   60s));
@@ -74,4 +77,19 @@ TEST_CASE("the simulator deployment runs and its LiDAR data flows") {
   CHECK(launch.wait_exit(30s) == 0);
   std::filesystem::remove_all(dir);
   flisp::test::clean_dds_shared_memory();
+}
+
+TEST_CASE("every shipped deployment and mission passes flisp check") {
+  for (const char* relative :
+       {"config/deployments/demo.yaml", "config/deployments/sim.yaml", "config/missions/tunnel.yaml"}) {
+    const std::string file = flisp::test::source_path(relative);
+    std::vector<std::string> argv{flisp::test::flisp_program(), "check", file};
+    if (read_file(file).find("${world}") != std::string::npos) {
+      argv.insert(argv.end(), {"--world", world_option()});
+    }
+    ChildProcess check(argv);
+    const int status = check.wait_exit(60s);
+    INFO(relative << ": flisp check printed:\n" << check.output());
+    CHECK(status == 0);
+  }
 }
