@@ -21,4 +21,8 @@ std::string hold_reason(const FollowerInputs& inputs, const HoldLimits& limits) 
   return "";
 }
 
+std::string hold_kind(const std::string& reason) {
+  return reason.substr(0, reason.find(" ("));
+}
+
 }  // namespace flisp::control

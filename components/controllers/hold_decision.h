@@ -22,4 +22,9 @@ struct HoldLimits {
 /// Empty: track; otherwise why the follower holds.
 std::string hold_reason(const FollowerInputs& inputs, const HoldLimits& limits);
 
+/// The reason without its measured detail ("vehicle state stale (0.55 s old)"
+/// -> "vehicle state stale"): followers log a hold when its kind changes, not
+/// each tick its age grows.
+std::string hold_kind(const std::string& reason);
+
 }  // namespace flisp::control

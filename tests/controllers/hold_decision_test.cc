@@ -5,6 +5,17 @@
 namespace flisp::control {
 namespace {
 
+TEST_CASE("a hold's kind leaves out the age that grows each tick", "[hold]") {
+  const HoldLimits limits{1.0, 0.5};
+  const std::string older = hold_reason({0.2, "", 0.55, true}, limits);
+  const std::string oldest = hold_reason({0.2, "", 0.65, true}, limits);
+  CHECK(older != oldest);
+  CHECK(hold_kind(older) == hold_kind(oldest));
+  CHECK(hold_kind(older) != hold_kind(hold_reason({3.0, "", 0.05, true}, limits)));
+  CHECK(hold_kind("path: BLOCKED: person ahead") == "path: BLOCKED: person ahead");
+  CHECK(hold_kind("").empty());
+}
+
 TEST_CASE("followers hold without a fresh state, a fresh usable path and a trajectory", "[hold]") {
   const HoldLimits limits{1.0, 0.5};
   FollowerInputs ok{0.2, "", 0.05, true};

@@ -196,7 +196,7 @@ class UavTrajectoryFollower : public core::Component {
     setpoint.header().frame_id(params_.setpoint_frame);
     setpoint.header().stamp(core::to_msg_time(clock().now()));
     if (!reason.empty()) {
-      if (reason != hold_note_) log().warn("holding: " + reason);
+      if (hold_kind(reason) != hold_kind(hold_note_)) log().warn("holding: " + reason);
       hold_note_ = reason;
       holding_ = true;
       setpoint.hold(true);

@@ -187,7 +187,7 @@ class UgvTrajectoryFollower : public core::Component {
     setpoint.header().frame_id(params_.base_frame);
     setpoint.header().stamp(core::to_msg_time(clock().now()));
     if (!reason.empty()) {
-      if (reason != hold_note_) log().warn("holding: " + reason);
+      if (hold_kind(reason) != hold_kind(hold_note_)) log().warn("holding: " + reason);
       hold_note_ = reason;
       holding_ = true;
       setpoint.hold(true);
