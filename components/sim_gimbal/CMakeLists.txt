@@ -10,4 +10,4 @@ flisp_library(flisp_sim_gimbal
 target_link_libraries(flisp_sim_gimbal PRIVATE opencv_core opencv_imgproc opencv_aruco)
 
 flisp_component(flisp_sim_gimbal_component SOURCES component/gimbal_rig_component.cc
-  LIBS flisp_sim_gimbal flisp_sim_world flisp_point_cloud_utils flisp_msgs)
+  LIBS flisp_sim_gimbal flisp_sim_world flisp_sim_world_config flisp_point_cloud_utils flisp_msgs)

@@ -8,4 +8,4 @@ flisp_library(flisp_sim_lidar
 
 flisp_component(flisp_sim_lidar_component
   SOURCES component/os1_lidar_params.cc component/os1_lidar_component.cc
-  LIBS flisp_sim_lidar flisp_sim_world)
+  LIBS flisp_sim_lidar flisp_sim_world flisp_sim_world_config)

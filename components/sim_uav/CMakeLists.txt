@@ -4,4 +4,4 @@
 flisp_library(flisp_sim_uav SOURCES uav_model.cc uav_start.cc LIBS Eigen3::Eigen flisp_sim_world)
 
 flisp_component(flisp_sim_uav_component SOURCES component/uav_component.cc
-  LIBS flisp_sim_uav flisp_sim_world flisp_msgs)
+  LIBS flisp_sim_uav flisp_sim_world flisp_sim_world_config flisp_msgs)

@@ -8,4 +8,4 @@ flisp_library(flisp_sim_ugv
 
 flisp_component(flisp_sim_ugv_component
   SOURCES sim_ugv_component.cc sim_ugv_params.cc ugv_messages.cc
-  LIBS flisp_sim_ugv flisp_msgs)
+  LIBS flisp_sim_ugv flisp_sim_world_config flisp_msgs)

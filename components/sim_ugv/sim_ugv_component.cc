@@ -17,7 +17,7 @@
 #include "components/sim_ugv/start_pose.h"
 #include "components/sim_ugv/terrain.h"
 #include "components/sim_ugv/ugv_messages.h"
-#include "components/sim_world/world_file.h"
+#include "components/sim_world/config/world_parameter.h"
 #include "components/sim_world/world_queries.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -32,15 +32,6 @@ constexpr core::QoS kStreamQoS{core::Reliability::kReliable, core::Durability::k
                                core::WhenBusy::kQueue};
 constexpr core::QoS kEventQoS{core::Reliability::kReliable, core::Durability::kVolatile, 32,
                               core::WhenBusy::kQueue};
-
-WorldQueries load_world(const SimUgvParams& params) {
-  try {
-    return WorldQueries(load_world_file(params.world));
-  } catch (const WorldError& error) {
-    throw core::ConfigError({},
-                            "sim/ugv: parameter 'world' = " + params.world + ": " + error.what());
-  }
-}
 
 PlanPose start_pose(const SimUgvParams& params, const WorldQueries& world) {
   StartPose start = world.world().ugv_start;
@@ -65,7 +56,7 @@ class SimUgv : public core::Component {
   explicit SimUgv(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<SimUgvParams>()),
-        world_(load_world(params_)),
+        world_(WorldQueries(load_world_parameter("sim/ugv", params_.world))),
         terrain_(world_),
         start_(start_pose(params_, world_)),
         frames_{params_.world_frame, params_.odom_frame, params_.base_frame, params_.imu_frame},

@@ -16,8 +16,8 @@
 #include "components/sim_gimbal/marker_dictionary.h"
 #include "components/sim_gimbal/rig_geometry.h"
 #include "components/sim_raycast/ray_caster.h"
+#include "components/sim_world/config/world_parameter.h"
 #include "components/sim_world/world_actors.h"
-#include "components/sim_world/world_file.h"
 #include "components/sim_world/world_mesh.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -183,15 +183,6 @@ struct GimbalRigParams {
 
 namespace {
 
-// The world file, or a ConfigError naming the parameter (flisp check shows it).
-World load_world_parameter(const std::string& path) {
-  try {
-    return load_world_file(path);
-  } catch (const WorldError& error) {
-    throw core::ConfigError({}, "sim/gimbal_rig: parameter 'world' = " + path + ": " + error.what());
-  }
-}
-
 Eigen::Isometry3d pose_of(const msg::Odometry& o) {
   const auto& p = o.pose().position();
   const auto& q = o.pose().orientation();
@@ -221,7 +212,7 @@ class SimGimbalRig : public core::Component {
   explicit SimGimbalRig(core::ComponentContext& context)
       : Component(context),
         params_(finished(declare_parameters<GimbalRigParams>())),
-        world_(load_world_parameter(params_.world)),
+        world_(load_world_parameter("sim/gimbal_rig", params_.world)),
         caster_(std::make_unique<RayCaster>(build_world_mesh(world_))),
         gimbal_(params_.gimbal),
         renderer_(params_.render),

@@ -13,8 +13,8 @@
 #include "components/sim_lidar/os1_cloud.h"
 #include "components/sim_lidar/os1_packets.h"
 #include "components/sim_lidar/udp_packet_sender.h"
+#include "components/sim_world/config/world_parameter.h"
 #include "components/sim_world/world_actors.h"
-#include "components/sim_world/world_file.h"
 #include "components/sim_world/world_mesh.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -28,15 +28,6 @@ namespace {
 // Older than this, a pose is held where it is: extrapolating a stale twist
 // would drive the sensor through the wall.
 constexpr core::TimeNs kMaxExtrapolationNs = 1'000'000'000;
-
-World load_world(const Os1LidarParams& params) {
-  try {
-    return load_world_file(params.world);
-  } catch (const WorldError& error) {
-    throw core::ConfigError({}, "sim/os1_lidar: parameter 'world' = " + params.world + ": " +
-                                    error.what());
-  }
-}
 
 std::unique_ptr<UdpPacketSender> open_sender(const Os1LidarParams& params) {
   if (!params.udp_enabled) return nullptr;
@@ -77,7 +68,7 @@ class Os1Lidar : public core::Component {
   explicit Os1Lidar(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<Os1LidarParams>()),
-        world_(load_world(params_)),
+        world_(load_world_parameter("sim/os1_lidar", params_.world)),
         caster_(build_world_mesh(world_)),
         model_(params_.model_config()),
         shifts_(model_.config().beams.destagger_shifts(model_.config().columns)),

@@ -7,7 +7,7 @@
 
 #include "components/sim_uav/uav_model.h"
 #include "components/sim_uav/uav_start.h"
-#include "components/sim_world/world_file.h"
+#include "components/sim_world/config/world_parameter.h"
 #include "components/sim_world/world_queries.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -17,15 +17,6 @@
 #include "flisp/msg/velocity.h"
 
 namespace flisp::sim {
-
-// The world file, or a ConfigError naming the parameter (flisp check shows it).
-static World load_world_parameter(const std::string& path) {
-  try {
-    return load_world_file(path);
-  } catch (const WorldError& error) {
-    throw core::ConfigError({}, "sim/uav: parameter 'world' = " + path + ": " + error.what());
-  }
-}
 
 struct SimUavParams {
   std::string world;
@@ -102,7 +93,7 @@ class SimUav : public core::Component {
   explicit SimUav(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<SimUavParams>()),
-        queries_(load_world_parameter(params_.world)),
+        queries_(load_world_parameter("sim/uav", params_.world)),
         model_(params_.model, start_pose().position, start_pose().yaw_rad,
                [this](const Eigen::Vector3d& c, double r, double t) {
                  return queries_.sphere_contact(c, r, t);
