@@ -2,10 +2,10 @@
 // sim and uav, apps/flisp/sim_bench.cc and apps/flisp/uav_bench.cc. Internal:
 // `bench transport --role sink|raw-sink` runs that benchmark's child process.
 #include <atomic>
-#include <cstdlib>
 #include <iostream>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/number_option.h"
 #include "apps/flisp/sim_bench.h"
 #include "apps/flisp/signals.h"
 #include "apps/flisp/uav_bench.h"
@@ -47,14 +47,6 @@ const char* kUsage =
     "              worlds (straight, people, turns, the sluice gate both ways) with the UGV\n"
     "              planner's path: cycle median, p99, max, per stage and per scenario;\n"
     "              PASS/MISS for a median <= 0.1 ms. `flisp bench uav --help` for its options.\n";
-
-bool parse_number(const std::string& text, uint64_t max, uint64_t& value) {
-  char* end = nullptr;
-  const unsigned long long parsed = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || parsed > max) return false;
-  value = parsed;
-  return true;
-}
 
 int ugv_bench(const Args& args) {
   bench::UgvBenchOptions options;

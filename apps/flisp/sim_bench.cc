@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 
+#include "apps/flisp/number_option.h"
 #include "components/sim_lidar/os1_cloud.h"
 #include "components/sim_lidar/os1_model.h"
 #include "components/sim_world/world_actors.h"
@@ -168,14 +169,11 @@ int sim_bench(const Args& args) {
       std::cout << kUsage;
       return kExitOk;
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
-      char* end = nullptr;
       const std::string& text = args[++i];
-      const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-      if (text.empty() || text[0] == '-' || *end != '\0' || value < 1 || value > 1'000'000) {
+      if (!parse_number(text, 1'000'000, frames) || frames < 1) {
         std::cerr << "flisp bench: --frames '" << text << "' must be an integer 1..1000000\n";
         return kExitUsage;
       }
-      frames = value;
     } else if (args[i] == "--world" && i + 1 < args.size()) {
       world_path = args[++i];
     } else {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/flisp/number_option.h"
 #include "components/uav_planner/uav_planner.h"
 #include "tests/bench/bench_machine.h"
 #include "tests/uav_planner/sim_frames.h"
@@ -154,14 +154,11 @@ int uav_bench(const Args& args) {
       std::cout << kUsage;
       return kExitOk;
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
-      char* end = nullptr;
       const std::string& text = args[++i];
-      const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
-      if (text.empty() || text[0] == '-' || *end != '\0' || value < 1 || value > 100'000'000) {
+      if (!parse_number(text, 100'000'000, frames) || frames < 1) {
         std::cerr << "flisp bench: --frames '" << text << "' must be an integer 1..100000000\n";
         return kExitUsage;
       }
-      frames = value;
     } else {
       std::cerr << "flisp bench: unexpected argument '" << args[i] << "'\n\n" << kUsage;
       return kExitUsage;
