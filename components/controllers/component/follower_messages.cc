@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "components/controllers/hold_decision.h"
+
 namespace flisp::control {
 
 Eigen::Isometry3d Mount::transform() const {
@@ -72,6 +74,14 @@ msg::Path trajectory_path(const trajectory::Trajectory& trajectory, double step_
     path.poses().push_back(pose);
   }
   return path;
+}
+
+void log_hold_change(core::Logger& log, const std::string& previous, const std::string& reason) {
+  if (!reason.empty()) {
+    if (hold_kind(reason) != hold_kind(previous)) log.warn("holding: " + reason);
+  } else if (!previous.empty()) {
+    log.info("tracking again");
+  }
 }
 
 }  // namespace flisp::control

@@ -1,5 +1,6 @@
 // Message conversions shared by the trajectory followers: poses to Eigen,
-// paths into the odometry frame, trajectories to a Path for the monitor.
+// paths into the odometry frame, trajectories to a Path for the monitor; and
+// how both log their holds.
 #pragma once
 
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "components/trajectory/trajectory.h"
 #include "core/clock.h"
+#include "core/logger.h"
 #include "flisp/msg/geometry.h"
 #include "flisp/msg/path.h"
 
@@ -36,5 +38,10 @@ std::vector<Eigen::Vector3d> positions_in(const msg::Path& path, const Eigen::Is
 /// The trajectory sampled every `step_s` as a Path in `frame_id`, stamped `stamp`.
 msg::Path trajectory_path(const trajectory::Trajectory& trajectory, double step_s,
                           const std::string& frame_id, core::TimeNs stamp);
+
+/// Logs a follower's change of hold from `previous` to `reason` ("" =
+/// tracking): a warning for a new kind of hold (hold_kind(), not each tick its
+/// age grows), a note when tracking resumes.
+void log_hold_change(core::Logger& log, const std::string& previous, const std::string& reason);
 
 }  // namespace flisp::control

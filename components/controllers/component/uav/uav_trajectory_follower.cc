@@ -195,16 +195,14 @@ class UavTrajectoryFollower : public core::Component {
     msg::VelocitySetpoint setpoint;
     setpoint.header().frame_id(params_.setpoint_frame);
     setpoint.header().stamp(core::to_msg_time(clock().now()));
+    log_hold_change(log(), hold_note_, reason);
+    hold_note_ = reason;
     if (!reason.empty()) {
-      if (hold_kind(reason) != hold_kind(hold_note_)) log().warn("holding: " + reason);
-      hold_note_ = reason;
       holding_ = true;
       setpoint.hold(true);
       setpoint.reason(reason);
       return setpoint_out_.publish(std::move(setpoint));
     }
-    if (!hold_note_.empty()) log().info("tracking again");
-    hold_note_.clear();
     const UavCommand command =
         uav_command(trajectory_->sample(age_s(trajectory_start_)), measured_state(), params_.controller);
     // Back from odom into uav_pose's frame, which the setpoint frame names.

@@ -186,16 +186,14 @@ class UgvTrajectoryFollower : public core::Component {
     msg::VelocitySetpoint setpoint;
     setpoint.header().frame_id(params_.base_frame);
     setpoint.header().stamp(core::to_msg_time(clock().now()));
+    log_hold_change(log(), hold_note_, reason);
+    hold_note_ = reason;
     if (!reason.empty()) {
-      if (hold_kind(reason) != hold_kind(hold_note_)) log().warn("holding: " + reason);
-      hold_note_ = reason;
       holding_ = true;
       setpoint.hold(true);
       setpoint.reason(reason);
       return cmd_out_.publish(std::move(setpoint));
     }
-    if (!hold_note_.empty()) log().info("tracking again");
-    hold_note_.clear();
     const Eigen::Isometry3d pose = isometry_of(latest_->pose());
     const UgvState state{pose.translation().x(), pose.translation().y(),
                          yaw_of(latest_->pose().orientation()), latest_->twist().linear().x(),
