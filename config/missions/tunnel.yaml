@@ -9,8 +9,9 @@
 # world frame, the UGV's odom is the world shifted to the UGV's start) is
 # known here: odom = world - (start, 0, 0) on a first segment along x.
 name: tunnel
-domain_id: 71
+domain_id: ${domain}
 arguments:
+  domain: {default: "71", help: "DDS domain id (give each mission on one network its own)"}
   world: {default: config/worlds/field_site.yaml, help: "world file (docs/worlds.md)"}
   pace: {default: fast, choices: {fast: 0, realtime: 1}, help: "clock pace (sim_clock real_time_factor)"}
   speed: {default: "1.0", help: "UGV cruise speed, m/s (ugv follower cruise.speed_mps and limits.max_speed_mps)"}
