@@ -31,13 +31,14 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* kUsage =
-    "usage: flisp bench sim [--frames N] [--world FILE]\n"
-    "  the simulated OS1-64 (Embree ray caster + sensor model + organized cloud) on one\n"
-    "  thread: N 64 x 1024 sweeps from poses spread along the tunnel, 1.1 m above the floor.\n"
+    "usage: flisp bench sim [--frames N] [--threads N] [--world FILE]\n"
+    "  the simulated OS1-64 (Embree ray caster + sensor model + organized cloud): N 64 x 1024\n"
+    "  sweeps from poses spread along the tunnel, 1.1 m above the floor.\n"
     "  Prints mesh and BVH build times, triangles, frames/s, rays/s, per-frame p50/p99, and\n"
-    "  PASS/MISS for >= 20 frames/s (twice the 10 Hz sensor rate, on one core).\n"
+    "  PASS/MISS for >= 20 frames/s (twice the 10 Hz sensor rate) on one thread.\n"
     "options:\n"
     "  --frames N    sweeps measured (default 200), after 5 warm-up sweeps\n"
+    "  --threads N   ray-casting threads (sim/os1_lidar's `threads`; default 1, the target's)\n"
     "  --world FILE  world file (default: config/worlds/field_site.yaml, the 1.2 km tunnel,\n"
     "                from the working directory or $FLISP_SOURCE_DIR)\n";
 
@@ -45,10 +46,11 @@ constexpr double kTargetFramesPerSecond = 20.0;
 constexpr int kWarmupFrames = 5;
 constexpr char kDefaultWorld[] = "config/worlds/field_site.yaml";
 
-// CPU time of this thread: what one core delivers, whatever else the machine runs.
-double thread_cpu_s() {
+// CPU time of this process (the caster's threads included): what the cores
+// deliver, whatever else the machine runs.
+double process_cpu_s() {
   timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
@@ -90,13 +92,13 @@ sim::VehicleMotion vehicle_at(const sim::WorldQueries& queries, double station, 
   return vehicle;
 }
 
-int run(const std::string& world_path, uint64_t frames) {
+int run(const std::string& world_path, uint64_t frames, uint64_t threads) {
   auto start = Clock::now();
   const sim::World world = sim::load_world_file(world_path);
   const sim::TriangleMesh mesh = sim::build_world_mesh(world);
   const double mesh_s = seconds_since(start);
   start = Clock::now();
-  const sim::RayCaster caster(mesh);
+  const sim::RayCaster caster(mesh, threads);
   const double bvh_s = seconds_since(start);
   const sim::WorldQueries queries(world);
 
@@ -119,7 +121,7 @@ int run(const std::string& world_path, uint64_t frames) {
     const double station = first + (last - first) * static_cast<double>(i) / (frames + kWarmupFrames);
     const int64_t stamp_ns = static_cast<int64_t>(i) * 100'000'000;
     const auto frame_start = Clock::now();
-    const double cpu_start = thread_cpu_s();
+    const double cpu_start = process_cpu_s();
     sim::DynamicScene scene;
     scene.people = sim::people_at(world, stamp_ns * 1e-9);
     const sim::Os1Scan scan = model.scan(caster, scene, vehicle_at(queries, station, stamp_ns), stamp_ns, i);
@@ -127,7 +129,7 @@ int run(const std::string& world_path, uint64_t frames) {
     const double elapsed = seconds_since(frame_start);
     if (i < kWarmupFrames) continue;
     measured_s += elapsed;
-    cpu_s += thread_cpu_s() - cpu_start;
+    cpu_s += process_cpu_s() - cpu_start;
     frame_ms.push_back(elapsed * 1e3);
     for (const sim::Os1Return& pixel : scan.returns) valid += pixel.valid();
   }
@@ -142,19 +144,24 @@ int run(const std::string& world_path, uint64_t frames) {
             << " m)\n- mesh: " << mesh.triangles.size() << " triangles, " << mesh.vertices.size()
             << " vertices, built in " << fixed(mesh_s * 1e3, 1) << " ms; Embree BVH in "
             << fixed(bvh_s * 1e3, 1) << " ms\n- sensor: OS1-64, " << config.columns
-            << " columns, " << rays_per_frame << " rays a frame; " << frames << " frames on one thread, "
+            << " columns, " << rays_per_frame << " rays a frame; " << frames << " frames on " << threads << " ray-casting thread(s), "
             << "stations " << fixed(first, 1) << " to " << fixed(last, 1) << " m; returns valid: "
             << fixed(100.0 * valid / (static_cast<double>(frames) * rays_per_frame), 1) << " %\n\n"
             << "| measure | value |\n|---|---|\n"
             << "| frames/s | " << fixed(fps, 1) << " |\n"
-            << "| frames/s of thread CPU time | " << fixed(frames / cpu_s, 1) << " |\n"
+            << "| frames/s of CPU time | " << fixed(frames / cpu_s, 1) << " |\n"
             << "| rays/s | " << fixed(fps * rays_per_frame / 1e6, 2) << " M |\n"
             << "| frame p50 | " << fixed(quantile(frame_ms, 0.5), 2) << " ms |\n"
             << "| frame p99 | " << fixed(quantile(frame_ms, 0.99), 2) << " ms |\n"
             << "| frame max | " << fixed(*std::max_element(frame_ms.begin(), frame_ms.end()), 2) << " ms |\n\n"
             << "## Target\n\n| target | measured | |\n|---|---|---|\n"
-            << "| >= " << kTargetFramesPerSecond << " frames/s on one thread (wall time) | " << fixed(fps, 1)
-            << " frames/s | " << (fps >= kTargetFramesPerSecond ? "PASS" : "MISS") << " |\n\n"
+            << "| >= " << kTargetFramesPerSecond << " frames/s on one thread (wall time) | ";
+  if (threads == 1) {
+    std::cout << fixed(fps, 1) << " frames/s | " << (fps >= kTargetFramesPerSecond ? "PASS" : "MISS");
+  } else {
+    std::cout << "not measured (--threads " << threads << ") | ";
+  }
+  std::cout << " |\n\n"
             << "bench sim: complete, " << frames << " frames\n";
   return kExitOk;
 }
@@ -163,6 +170,7 @@ int run(const std::string& world_path, uint64_t frames) {
 
 int sim_bench(const Args& args) {
   uint64_t frames = 200;
+  uint64_t threads = 1;
   std::string world_path;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
@@ -172,6 +180,12 @@ int sim_bench(const Args& args) {
       const std::string& text = args[++i];
       if (!parse_number(text, 1'000'000, frames) || frames < 1) {
         std::cerr << "flisp bench: --frames '" << text << "' must be an integer 1..1000000\n";
+        return kExitUsage;
+      }
+    } else if (args[i] == "--threads" && i + 1 < args.size()) {
+      const std::string& text = args[++i];
+      if (!parse_number(text, 64, threads) || threads < 1) {
+        std::cerr << "flisp bench: --threads '" << text << "' must be an integer 1..64\n";
         return kExitUsage;
       }
     } else if (args[i] == "--world" && i + 1 < args.size()) {
@@ -188,7 +202,7 @@ int sim_bench(const Args& args) {
     return kExitUsage;
   }
   try {
-    return run(world_path, frames);
+    return run(world_path, frames, threads);
   } catch (const sim::WorldError& error) {
     std::cerr << "flisp bench sim: " << error.what() << "\n";
     return kExitFailure;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include "components/sim_raycast/dynamic_intersect.h"
 
@@ -16,6 +17,8 @@ namespace {
 // Rays go to Embree 16 at a time: a LiDAR column is a fan of nearly parallel
 // rays, which Embree's packet traversal handles faster than single rays.
 constexpr std::size_t kPacket = 16;
+// Below this many packets a worker thread costs more than it saves.
+constexpr std::size_t kMinPacketsPerWorker = 64;
 
 void record_error(void* user, RTCError code, const char* text) {
   auto* message = static_cast<std::string*>(user);
@@ -61,7 +64,8 @@ struct RayCaster::Impl {
   }
 };
 
-RayCaster::RayCaster(const TriangleMesh& mesh) : impl_(std::make_unique<Impl>()) {
+RayCaster::RayCaster(const TriangleMesh& mesh, std::size_t threads)
+    : impl_(std::make_unique<Impl>()), threads_(std::max<std::size_t>(1, threads)) {
   check_mesh(mesh);
   impl_->surfaces = mesh.surfaces;
   impl_->device = rtcNewDevice(nullptr);
@@ -106,6 +110,26 @@ RayCaster::~RayCaster() = default;
 void RayCaster::cast(const std::vector<Ray>& rays, float min_m, float max_m,
                      const DynamicScene& scene, std::vector<RayHit>& hits) const {
   hits.resize(rays.size());
+  // Whole packets per worker, and no worker for fewer than kMinPacketsPerWorker.
+  const std::size_t packets = (rays.size() + kPacket - 1) / kPacket;
+  const std::size_t workers =
+      std::clamp<std::size_t>(packets / kMinPacketsPerWorker, 1, threads_);
+  const std::size_t packets_per_worker = (packets + workers - 1) / workers;
+  std::vector<std::thread> helpers;
+  helpers.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) {
+    const std::size_t begin = std::min(rays.size(), w * packets_per_worker * kPacket);
+    const std::size_t end = std::min(rays.size(), (w + 1) * packets_per_worker * kPacket);
+    helpers.emplace_back([&, begin, end] { cast_range(rays, begin, end, min_m, max_m, scene, hits); });
+  }
+  cast_range(rays, 0, std::min(rays.size(), packets_per_worker * kPacket), min_m, max_m, scene,
+             hits);
+  for (std::thread& helper : helpers) helper.join();
+}
+
+void RayCaster::cast_range(const std::vector<Ray>& rays, std::size_t begin, std::size_t end,
+                           float min_m, float max_m, const DynamicScene& scene,
+                           std::vector<RayHit>& hits) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   // Callers pass fans of neighbouring rays (a LiDAR's columns): coherent
@@ -114,8 +138,8 @@ void RayCaster::cast(const std::vector<Ray>& rays, float min_m, float max_m,
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacket];
 
-  for (std::size_t start = 0; start < rays.size(); start += kPacket) {
-    const std::size_t count = std::min(kPacket, rays.size() - start);
+  for (std::size_t start = begin; start < end; start += kPacket) {
+    const std::size_t count = std::min(kPacket, end - start);
     for (std::size_t i = 0; i < kPacket; ++i) {
       valid[i] = i < count ? -1 : 0;
       if (i >= count) continue;

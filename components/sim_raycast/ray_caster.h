@@ -43,7 +43,9 @@ struct DynamicScene {
 class RayCaster {
  public:
   /// Builds the acceleration structure once (a 1.2 km tunnel: well under a second).
-  explicit RayCaster(const TriangleMesh& mesh);
+  /// `threads` > 1 splits each large cast() over that many threads (the
+  /// calling one included); results do not depend on it.
+  explicit RayCaster(const TriangleMesh& mesh, std::size_t threads = 1);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
   RayCaster& operator=(const RayCaster&) = delete;
@@ -54,8 +56,12 @@ class RayCaster {
             std::vector<RayHit>& hits) const;
 
  private:
+  void cast_range(const std::vector<Ray>& rays, std::size_t begin, std::size_t end, float min_m,
+                  float max_m, const DynamicScene& scene, std::vector<RayHit>& hits) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::size_t threads_;
 };
 
 }  // namespace flisp::sim

@@ -155,6 +155,27 @@ TEST_CASE("concurrent casts give the same hits", "[sim_raycast]") {
   }
 }
 
+TEST_CASE("a caster with worker threads gives the hits of one thread, for any ray count",
+          "[sim_raycast]") {
+  static const RayCaster threaded(tube(kRadius, -200.0, 200.0, kSides), 3);
+  DynamicScene scene;
+  scene.people.push_back(Cylinder{{1.0, 1.0, -2.0}, 0.4, 1.8});
+  // Fewer rays than one worker's share, not a whole packet, and a full OS1 sweep.
+  for (const std::size_t count : {std::size_t{5}, std::size_t{1000}, std::size_t{20001},
+                                  std::size_t{65536}}) {
+    const std::vector<Ray> rays = random_rays(count, 3);
+    std::vector<RayHit> reference, result;
+    tube_caster().cast(rays, 0.0f, 200.0f, scene, reference);
+    threaded.cast(rays, 0.0f, 200.0f, scene, result);
+    REQUIRE(result.size() == count);
+    for (std::size_t i = 0; i < count; ++i) {
+      REQUIRE(result[i].distance_m == reference[i].distance_m);
+      REQUIRE(result[i].surface == reference[i].surface);
+      REQUIRE(result[i].normal == reference[i].normal);
+    }
+  }
+}
+
 TEST_CASE("bad meshes are refused with the reason; an empty mesh hits nothing", "[sim_raycast]") {
   TriangleMesh mesh = box({0, 0, 0}, {1, 1, 1}, Surface::kGate);
   mesh.surfaces.pop_back();

@@ -69,7 +69,7 @@ class Os1Lidar : public core::Component {
       : Component(context),
         params_(declare_parameters<Os1LidarParams>()),
         world_(load_world_parameter("sim/os1_lidar", params_.world)),
-        caster_(build_world_mesh(world_)),
+        caster_(build_world_mesh(world_), params_.threads),
         model_(params_.model_config()),
         shifts_(model_.config().beams.destagger_shifts(model_.config().columns)),
         period_ns_(std::llround(1e9 / params_.rate_hz)),

@@ -18,6 +18,10 @@ void Os1LidarParams::declare(core::ParameterDeclaration& d) {
       .range(10.0, 20.0);
   d.field("frame_id", frame_id, "frame of the published cloud").non_empty();
   d.field("seed", seed, "noise and dropouts: the same seed gives the same scans");
+  d.field("threads", threads,
+          "ray-casting threads for each sweep (the scans do not depend on it; in lock-step "
+          "nothing else runs while a sweep is cast, so 2 uses a second core)")
+      .range(1, 64);
   d.field("mount.x_m", mount_x_m, "LiDAR origin in the vehicle's base frame, forward [m]")
       .range(-10.0, 10.0);
   d.field("mount.y_m", mount_y_m, "LiDAR origin in the base frame, left [m]").range(-10.0, 10.0);

@@ -17,6 +17,7 @@ struct Os1LidarParams {
   double rate_hz = 10.0;
   std::string frame_id = "os_lidar";
   uint64_t seed = 1;
+  uint32_t threads = 1;
   // Mount: the LiDAR frame in the vehicle's base frame (sim/ugv's default:
   // 0.3 m forward on top of its 1.0 m body). R = Rz(yaw) Ry(pitch) Rx(roll).
   double mount_x_m = 0.3, mount_y_m = 0.0, mount_z_m = 1.1;
