@@ -1,5 +1,7 @@
-# The closed loop in one process: simulator (clock, UGV, OS1-64, UAV, gimbal
-# rig), the FLISP UGV and UAV planners and both trajectory followers.
+# The closed loop in one process: simulator (clock, UGV, OS1-64, UAV), the
+# FLISP UGV and UAV planners and both trajectory followers. The gimbal rig
+# (sim/gimbal_rig) joins when its tracker exists; nothing here reads it yet,
+# and its camera and Livox would cost a quarter of the simulation's time.
 # Run from the repository root (world paths are relative to it):
 #   build/apps/flisp run config/missions/tunnel.yaml --world config/worlds/left_turn.yaml
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3
@@ -42,7 +44,8 @@ processes:
                 collision: sim/ugv/collision}
       - name: lidar
         type: sim/os1_lidar
-        params: {world: "${world}", columns: 1024, rate_hz: 10, seed: ${seed}}
+        # threads 2: in lock-step nothing else runs while a sweep is cast.
+        params: {world: "${world}", columns: 1024, rate_hz: 10, seed: ${seed}, threads: 2}
         remap: {pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth, cloud: os/points}
       - name: sim_uav
         type: sim/uav
@@ -52,12 +55,6 @@ processes:
           start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0, height_m: 3.0}
         remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth,
                 collision: sim/uav/collision}
-      - name: gimbal
-        type: sim/gimbal_rig
-        params: {world: "${world}", seed: ${seed}}
-        remap: {ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,
-                command: gimbal/command, state: gimbal/state, image: gimbal/image,
-                cloud: gimbal/points}
       # ----------------------------------------------------------- planners
       - name: ugv_planner
         type: ugv/flisp_planner
@@ -80,4 +77,3 @@ processes:
           odom_from_pose: {x_m: -${start}}
         remap: {path: uav/path, ugv_odometry: ugv/odometry, uav_pose: sim/uav/ground_truth,
                 setpoint: uav/setpoint, trajectory: uav/trajectory}
-external_topics: [gimbal/command]
