@@ -18,10 +18,15 @@
 // has its own executor), so a component needs no locks for its own state.
 // Messages are shared, immutable: in one process they are delivered without
 // serialisation or copy; between processes through Fast DDS.
+//
+// A component whose job is done ends its process with request_shutdown(reason,
+// exit_status): the process stops every component in order and exits with that
+// status, and `flisp launch` counts it as finished (docs/launch.md).
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -38,6 +43,16 @@ namespace flisp::core {
 
 template <class T>
 using MessagePtr = std::shared_ptr<const T>;
+
+/// Exit statuses of a process that a component ended (request_shutdown): 0 when
+/// its job is done, kFirstFailedFinishStatus..kLastFailedFinishStatus when it is
+/// over but failed (each component documents its own). `flisp launch` never
+/// restarts a process that exited with one of them.
+constexpr int kFirstFailedFinishStatus = 80;
+constexpr int kLastFailedFinishStatus = 99;
+constexpr bool is_finish_status(int status) {
+  return status == 0 || (status >= kFirstFailedFinishStatus && status <= kLastFailedFinishStatus);
+}
 
 using ErasedMessage = std::shared_ptr<const void>;
 using ErasedHandler = std::function<void(const ErasedMessage&)>;
@@ -70,6 +85,13 @@ class ComponentContext {
                          std::function<void()> handler) = 0;
   /// The component's parameter declarations, for `flisp component describe`.
   virtual void parameters_declared(const std::vector<ParameterDescription>& /*parameters*/) {}
+  /// Ends the process with `exit_status` (checked by Component::request_shutdown).
+  /// Contexts that run no process (flisp check's dry run) throw std::logic_error.
+  virtual void request_shutdown(const std::string& reason, int exit_status) {
+    throw std::logic_error("component '" + instance_name() + "' asked to end its process (" +
+                           reason + ", exit status " + std::to_string(exit_status) +
+                           ") in a context that runs no process");
+  }
 };
 
 namespace detail {
@@ -177,6 +199,25 @@ class Component {
 
   void declare_timer(const std::string& name, double period_s, std::function<void()> handler) {
     context_.add_timer(name, period_s, std::move(handler));
+  }
+
+  /// Ends this process: after the handlers in progress, the process stops all its
+  /// components in declaration order (each gets its stop(), so it can write its
+  /// results) and exits with `exit_status`; `flisp run` returns it and `flisp
+  /// launch` does not restart the process. `exit_status` must satisfy
+  /// is_finish_status() (0, or 80..99 for a failure), else std::invalid_argument.
+  /// Thread-safe: callable from handlers, timers, start() and other threads. The
+  /// first request decides the status; later ones are logged and ignored.
+  /// Messages and timers may still arrive until stop().
+  void request_shutdown(const std::string& reason, int exit_status) {
+    if (!is_finish_status(exit_status)) {
+      throw std::invalid_argument(
+          "request_shutdown(\"" + reason + "\", " + std::to_string(exit_status) +
+          "): the exit status must be 0 (done) or " + std::to_string(kFirstFailedFinishStatus) +
+          ".." + std::to_string(kLastFailedFinishStatus) +
+          " (done, failed); other statuses mean a crash to flisp launch");
+    }
+    context_.request_shutdown(reason, exit_status);
   }
 
   Logger& log() { return context_.logger(); }

@@ -1,6 +1,6 @@
 // flisp launch DEPLOYMENT [--host NAME]: starts the processes of a deployment as
 // children `flisp run DEPLOYMENT --process NAME` and supervises them (prefixed
-// output, restarts with backoff, orderly shutdown). The work is done by
+// output, restarts with backoff, finished processes left done, orderly shutdown). The work is done by
 // core/supervisor/process_supervisor.h; this file turns a deployment and a
 // command line into its ChildSpecs and options. See docs/launch.md.
 #include <unistd.h>
@@ -16,6 +16,7 @@
 
 #include "apps/flisp/commands.h"
 #include "apps/flisp/signals.h"
+#include "core/component.h"
 #include "core/deployment.h"
 #include "core/deployment_check.h"
 #include "core/runtime/process.h"
@@ -28,21 +29,25 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: flisp launch DEPLOYMENT [--host NAME] [--max-restarts N] [--no-restart]\n"
-    "                               [--stop-timeout SECONDS] [--ARGUMENT VALUE]...\n";
+    "                               [--stop-on-finish] [--stop-timeout SECONDS]\n"
+    "                               [--ARGUMENT VALUE]...\n";
 
 constexpr const char* kHelp =
     "\n"
     "Checks the deployment, then starts each of its processes (or those of one host) as\n"
     "a child `flisp run DEPLOYMENT --process NAME` and supervises them until SIGINT,\n"
-    "SIGTERM or SIGHUP. Every line a process prints (stdout and stderr) is written to\n"
-    "standard output prefixed with \"[NAME] \"; launch's own lines start with \"[launch] \".\n"
+    "SIGTERM or SIGHUP, or until they have finished. Every line a process prints (stdout\n"
+    "and stderr) is written to standard output prefixed with \"[NAME] \"; launch's own\n"
+    "lines start with \"[launch] \".\n"
     "\n"
     "options:\n"
     "  --host NAME            start only the processes placed on host NAME (default: all)\n"
     "  --max-restarts N       restart each process at most N times; when one exits once\n"
     "                         more, stop all and exit 1 (default: unlimited)\n"
-    "  --no-restart           never restart: the first process to exit stops all and\n"
-    "                         launch exits 1 (same as --max-restarts 0)\n"
+    "  --no-restart           never restart: the first process to exit without finishing\n"
+    "                         stops all and launch exits 1 (same as --max-restarts 0)\n"
+    "  --stop-on-finish       when one process finishes, stop the others and exit with\n"
+    "                         its status (default: wait until every process finished)\n"
     "  --stop-timeout SECONDS time processes get to exit after SIGTERM before SIGKILL\n"
     "                         (default: 10)\n"
     "  --ARGUMENT VALUE       set one of the deployment's arguments (its `arguments:`\n"
@@ -50,10 +55,15 @@ constexpr const char* kHelp =
     "                         every process (docs/deployment.md)\n"
     "  -h, --help             show this help\n"
     "\n"
-    "Restarts: a process that exits while launch is not stopping (with any status, even\n"
-    "0, or killed by a signal) is restarted after 0.5 s, then 1 s, 2 s, ... at most 10 s\n"
-    "for consecutive failures; the delay starts again at 0.5 s once a process stayed up\n"
-    "30 s. Each restart is printed with its reason.\n"
+    "Finish: a process that exits with status 0 or 80..99 has finished (a component\n"
+    "ended it, or it was stopped from outside): it is done and never restarted. Once\n"
+    "every process has finished, launch exits with the first non-zero of their statuses\n"
+    "(0 if all were 0).\n"
+    "\n"
+    "Restarts: a process that exits otherwise while launch is not stopping (another\n"
+    "status, 70 for a failed component, or killed by a signal) is restarted after 0.5 s,\n"
+    "then 1 s, 2 s, ... at most 10 s for consecutive failures; the delay starts again at\n"
+    "0.5 s once a process stayed up 30 s. Each restart is printed with its reason.\n"
     "\n"
     "Shutdown: the first SIGINT/SIGTERM/SIGHUP sends SIGTERM to every process, then\n"
     "SIGKILL to those still running after the stop timeout; a second signal kills at\n"
@@ -61,8 +71,9 @@ constexpr const char* kHelp =
     "process uses are removed (`fastdds shm clean` when installed, then launch's own\n"
     "check). Processes get SIGTERM if launch itself dies (PR_SET_PDEATHSIG).\n"
     "\n"
-    "Exit status: 0 after a requested shutdown; 1 if the deployment is invalid, a\n"
-    "process could not be started or exceeded its restarts; 2 on a bad command line.\n"
+    "Exit status: 0 after a requested shutdown; the finish status (0, 80..99) when the\n"
+    "processes finished; 1 if the deployment is invalid, a process could not be started\n"
+    "or exceeded its restarts; 2 on a bad command line.\n"
     "Details: docs/launch.md.\n";
 
 struct LaunchOptions {
@@ -70,6 +81,7 @@ struct LaunchOptions {
   std::optional<std::string> host;
   std::optional<int> max_restarts;
   bool no_restart = false;
+  bool stop_on_finish = false;
   double stop_timeout_s = 10.0;
   std::vector<std::string> argument_options;  ///< --NAME VALUE for the deployment's arguments
 };
@@ -123,6 +135,8 @@ std::optional<int> parse_arguments(const Args& args, LaunchOptions* options) {
       }
     } else if (arg == "--no-restart") {
       options->no_restart = true;
+    } else if (arg == "--stop-on-finish") {
+      options->stop_on_finish = true;
     } else if (options->file.empty() && arg.rfind("-", 0) != 0) {
       options->file = arg;
     } else if (!options->file.empty()) {
@@ -161,7 +175,9 @@ std::string describe_exit_status(int status) {
     case core::runtime::kExitComponentFailed:
       return "component failed";
     default:
-      return "";
+      return status >= core::kFirstFailedFinishStatus && status <= core::kLastFailedFinishStatus
+                 ? "ended by a component, failed"
+                 : "";
   }
 }
 
@@ -239,6 +255,8 @@ int launch_command(const Args& args) {
   supervision.after_unexpected_exit = [](const std::string& name, pid_t) {
     remove_leftovers("after '" + name + "' exited");
   };
+  supervision.is_finish_status = core::is_finish_status;
+  supervision.stop_all_when_one_finishes = options.stop_on_finish;
   core::supervisor::ProcessSupervisor supervisor(std::move(children), std::move(supervision));
 
   emit("[launch] deployment '" + deployment.name + "' (" + options.file + ", domain " +
@@ -257,6 +275,11 @@ int launch_command(const Args& args) {
   if (!result.ok()) {
     emit("[launch] failed: " + result.message + "\n");
     return kExitFailure;
+  }
+  if (result.status == core::supervisor::SupervisorResult::Status::kFinished) {
+    emit("[launch] " + result.message + "; launch exits with status " +
+         std::to_string(result.finish_status) + "\n");
+    return result.finish_status;
   }
   emit("[launch] all processes stopped\n");
   return kExitOk;

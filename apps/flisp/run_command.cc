@@ -1,5 +1,6 @@
 // flisp run DEPLOYMENT [--process NAME] [--ARGUMENT VALUE]...: runs one process
-// until SIGINT/SIGTERM.
+// until SIGINT/SIGTERM or until a component ends it (request_shutdown), and
+// exits with the status that component gave.
 #include <signal.h>
 
 #include <iostream>
@@ -24,7 +25,9 @@ int run_command(const Args& args) {
     } else if (args[i] == "--help" || args[i] == "-h") {
       std::cout << kUsage
                 << "Runs one process of the deployment (--process may be left out when it has\n"
-                   "only one) until SIGINT or SIGTERM, then deletes its DDS participant. Exits 70\n"
+                   "only one) until SIGINT or SIGTERM (exit 0), or until one of its components\n"
+                   "ends it (exit with the status it gave: 0 done, 80..99 done but failed), then\n"
+                   "stops its components in order and deletes its DDS participant. Exits 70\n"
                    "when a component's handler threw. --ARGUMENT VALUE sets one of the\n"
                    "deployment's arguments (docs/deployment.md); with DEPLOYMENT given, --help\n"
                    "lists them.\n";

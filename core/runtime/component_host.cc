@@ -10,21 +10,21 @@
 
 namespace flisp::core::runtime {
 
-ComponentHost::ComponentHost(
-    const ComponentSpec& spec, TopicBus& bus, const ProcessClock& clock,
-    ProcessLogger& process_logger,
-    std::function<void(const std::string& component, const std::string& what)> on_failure)
+ComponentHost::ComponentHost(const ComponentSpec& spec, TopicBus& bus, const ProcessClock& clock,
+                             ProcessLogger& process_logger, ProcessCallbacks callbacks)
     : spec_(spec),
       bus_(bus),
       clock_(clock),
       logger_(std::make_unique<ComponentLogger>(process_logger, spec.name)),
-      executor_(spec.name, [this, on_failure](const std::string& what) {
-        {
-          std::lock_guard<std::mutex> lock(failure_mutex_);
-          failure_ = what;
-        }
-        on_failure(spec_.name, what);
-      }) {
+      executor_(spec.name,
+                [this, on_failure = std::move(callbacks.on_failure)](const std::string& what) {
+                  {
+                    std::lock_guard<std::mutex> lock(failure_mutex_);
+                    failure_ = what;
+                  }
+                  on_failure(spec_.name, what);
+                }),
+      on_shutdown_(std::move(callbacks.on_shutdown)) {
   const ComponentTypeEntry* entry = ComponentRegistry::find(spec.type);
   if (entry == nullptr) {
     std::string known;
@@ -95,6 +95,10 @@ void ComponentHost::add_timer(const std::string& name, double period_s,
                                        " s must be a positive number of seconds");
   }
   timers_.push_back(TimerBinding{name, seconds_to_ns(period_s), executor_.add_timer(std::move(handler))});
+}
+
+void ComponentHost::request_shutdown(const std::string& reason, int exit_status) {
+  on_shutdown_(spec_.name, reason, exit_status);
 }
 
 void ComponentHost::start() {

@@ -23,12 +23,19 @@ class ProcessLogger;
 
 class ComponentHost : public ComponentContext {
  public:
+  /// What the host tells its process; both may be called from any thread.
+  struct ProcessCallbacks {
+    /// One of the component's handlers threw.
+    std::function<void(const std::string& component, const std::string& what)> on_failure;
+    /// The component asked to end the process (Component::request_shutdown).
+    std::function<void(const std::string& component, const std::string& reason, int exit_status)>
+        on_shutdown;
+  };
+
   /// Creates the component of `spec` (declaring its ports on `bus`); throws
   /// ConfigError for an unknown type, bad parameters or bad declarations.
-  /// `on_failure` is called when one of its handlers throws.
   ComponentHost(const ComponentSpec& spec, TopicBus& bus, const ProcessClock& clock,
-                ProcessLogger& process_logger,
-                std::function<void(const std::string& component, const std::string& what)> on_failure);
+                ProcessLogger& process_logger, ProcessCallbacks callbacks);
   ~ComponentHost() override;
 
   // ComponentContext
@@ -42,6 +49,7 @@ class ComponentHost : public ComponentContext {
   void add_input(const std::string& port, const TypeInfo& type, const QoS& qos,
                  ErasedHandler handler) override;
   void add_timer(const std::string& name, double period_s, std::function<void()> handler) override;
+  void request_shutdown(const std::string& reason, int exit_status) override;
 
   /// Timers as (period, index) for the scheduler.
   struct TimerBinding {
@@ -82,6 +90,7 @@ class ComponentHost : public ComponentContext {
   std::vector<PortBinding> ports_;
   std::vector<TimerBinding> timers_;
   std::vector<std::string> names_;
+  std::function<void(const std::string&, const std::string&, int)> on_shutdown_;
   std::unique_ptr<Component> component_;
   bool stopped_ = true;
   std::mutex failure_mutex_;

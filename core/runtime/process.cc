@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -63,6 +64,7 @@ struct Process::Impl {
   void wait_all_idle();
   void publish_ack(uint64_t step);
   void fail(const std::string& component, const std::string& what);
+  void end(const std::string& component, const std::string& reason, int exit_status);
   void stop_threads_and_components();
   void delete_dds_entities();
 
@@ -87,6 +89,8 @@ struct Process::Impl {
   std::mutex mutex;
   std::condition_variable wake;
   bool stop_requested = false;
+  std::optional<int> end_status;  // of the first request_shutdown()
+  std::string end_reason;
   bool running = false;
   std::atomic<bool> component_failed{false};
   std::deque<msg::ClockTick> ticks;
@@ -104,9 +108,13 @@ void Process::Impl::build() {
                    "; they will not exchange data. Rebuild both from the same idl/.");
   });
   for (const ComponentSpec& component : spec.components) {
-    components.push_back(std::make_unique<ComponentHost>(
-        component, bus, clock, logger,
-        [this](const std::string& name, const std::string& what) { fail(name, what); }));
+    ComponentHost::ProcessCallbacks callbacks{
+        [this](const std::string& name, const std::string& what) { fail(name, what); },
+        [this](const std::string& name, const std::string& reason, int exit_status) {
+          end(name, reason, exit_status);
+        }};
+    components.push_back(
+        std::make_unique<ComponentHost>(component, bus, clock, logger, std::move(callbacks)));
   }
   const QoS health_qos{Reliability::kReliable, Durability::kTransientLocal,
                        static_cast<uint32_t>(std::max<std::size_t>(1, components.size())),
@@ -153,6 +161,32 @@ void Process::Impl::fail(const std::string& component, const std::string& what) 
   component_failed = true;
   std::lock_guard<std::mutex> lock(mutex);
   wake.notify_all();
+}
+
+void Process::Impl::end(const std::string& component, const std::string& reason,
+                        int exit_status) {
+  bool first = false;
+  std::string first_reason;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    first = !end_status;
+    if (first) {
+      end_status = exit_status;
+      end_reason = reason;
+      wake.notify_all();
+    } else {
+      first_reason = end_reason;
+    }
+  }
+  const std::string status_text = " (exit status " + std::to_string(exit_status) + ")";
+  if (first) {
+    logger.log(component, exit_status == 0 ? LogLevel::kInfo : LogLevel::kWarn,
+               "ends the process: " + reason + status_text);
+  } else {
+    logger.log(component, LogLevel::kInfo,
+               "asked again to end the process: " + reason + status_text +
+                   "; ignored, it is already ending: " + first_reason);
+  }
 }
 
 void Process::Impl::health_loop() {
@@ -308,8 +342,11 @@ void Process::request_stop() {
 
 int Process::wait() {
   std::unique_lock<std::mutex> lock(impl_->mutex);
-  impl_->wake.wait(lock, [this] { return impl_->stop_requested || impl_->component_failed; });
-  return impl_->component_failed ? kExitComponentFailed : 0;
+  impl_->wake.wait(lock, [this] {
+    return impl_->stop_requested || impl_->component_failed || impl_->end_status.has_value();
+  });
+  if (impl_->component_failed) return kExitComponentFailed;
+  return impl_->end_status.value_or(0);
 }
 
 uint64_t Process::acknowledged_step() const { return impl_->acknowledged_step; }

@@ -5,8 +5,9 @@
 //   Deployment deployment = load_deployment("config/deployments/demo.yaml");
 //   Process process(deployment, "producer");   // throws ConfigError
 //   process.start();
-//   ...                                         // until a signal
-//   process.stop();
+//   const int status = process.wait();          // a signal's request_stop(), a
+//                                               // component's request_shutdown()
+//   process.stop();                             // or a failure
 #pragma once
 
 #include <memory>
@@ -34,8 +35,9 @@ class Process {
   void stop();
   /// Thread-safe; makes wait() return.
   void request_stop();
-  /// Blocks until request_stop() or a component failure. Returns 0, or
-  /// kExitComponentFailed when a component failed.
+  /// Blocks until request_stop(), a component's request_shutdown() or a
+  /// component failure. Returns kExitComponentFailed when a component failed,
+  /// else the exit status of the first request_shutdown(), else 0.
   int wait();
 
   /// In lock-step mode, the last step acknowledged (tests).

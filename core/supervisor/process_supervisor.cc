@@ -148,6 +148,7 @@ struct Child {
   int restarts = 0;
   int consecutive_failures = 0;
   bool sigkilled = false;
+  bool finished = false;  ///< exited with a finish status: done, not restarted
 };
 
 /// The state of one ProcessSupervisor::run().
@@ -421,6 +422,11 @@ class Supervision {
       return;
     }
     std::string reason = exit_reason(status);
+    if (status && WIFEXITED(*status) && options_.is_finish_status &&
+        options_.is_finish_status(WEXITSTATUS(*status))) {
+      on_finish(child, WEXITSTATUS(*status), reason);
+      return;
+    }
     if (status && WIFEXITED(*status) && WEXITSTATUS(*status) == 0) {
       reason += " while it was expected to run";
     }
@@ -446,6 +452,28 @@ class Supervision {
     child.restart_at =
         now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(delay_s));
     if (options_.after_unexpected_exit) options_.after_unexpected_exit(name, pid);
+  }
+
+  void on_finish(Child& child, int exit_status, const std::string& reason) {
+    child.finished = true;
+    if (exit_status != 0 && result_.finish_status == 0) result_.finish_status = exit_status;
+    std::vector<std::string> unfinished;
+    for (const Child& other : children_) {
+      if (!other.finished) unfinished.push_back(other.spec->name);
+    }
+    const std::string finished = "process '" + child.spec->name + "' finished: " + reason;
+    if (!unfinished.empty() && !options_.stop_all_when_one_finishes) {
+      std::string names;
+      for (const std::string& name : unfinished) names += (names.empty() ? "" : ", ") + name;
+      say(finished + "; still supervising " + names);
+      return;
+    }
+    result_.status = SupervisorResult::Status::kFinished;
+    result_.message = unfinished.empty()
+                          ? (children_.size() == 1 ? finished : "every process finished")
+                          : finished + "; the others were stopped";
+    say(unfinished.empty() ? finished : finished + "; stopping the others");
+    begin_stop();
   }
 
   void begin_stop() {

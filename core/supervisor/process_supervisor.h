@@ -88,6 +88,13 @@ struct SupervisorOptions {
   /// Called on the run() thread after a child has been reaped and before it is
   /// restarted (not during shutdown), e.g. to remove what the child left behind.
   std::function<void(const std::string& name, pid_t pid)> after_unexpected_exit;
+  /// Exit statuses that mean a child finished its work: it is done, never
+  /// restarted (and its exit is no restart for max_restarts). Empty: no status
+  /// does; every exit is restarted.
+  std::function<bool(int exit_status)> is_finish_status;
+  /// When a child finishes: true stops the others and ends run() at once; false
+  /// supervises the others on and ends run() once every child has finished.
+  bool stop_all_when_one_finishes = false;
 
   /// Empty when valid, else which field is wrong, its value and what is allowed.
   std::string problem() const;
@@ -96,14 +103,18 @@ struct SupervisorOptions {
 struct SupervisorResult {
   enum class Status {
     kStopped,       ///< request_stop() was called; every child was stopped and reaped
+    kFinished,      ///< every child finished (or one did, with stop_all_when_one_finishes)
     kRestartLimit,  ///< a child exited once more than max_restarts allowed
     kStartFailed,   ///< a child could not be started (fork, pipe or exec failed)
   };
   Status status = Status::kStopped;
   std::string message;              ///< what happened, naming the child
   std::vector<std::string> killed;  ///< children that needed SIGKILL at shutdown
+  /// kFinished: the first non-zero status a child finished with, else 0.
+  int finish_status = 0;
 
-  bool ok() const { return status == Status::kStopped; }
+  /// Stopped on request or finished (whatever the finish status): no supervision failure.
+  bool ok() const { return status == Status::kStopped || status == Status::kFinished; }
 };
 
 /// "exited with status 70", "was killed by signal 9 (SIGKILL)": a waitpid() status.
@@ -118,8 +129,9 @@ class ProcessSupervisor {
   ProcessSupervisor(const ProcessSupervisor&) = delete;
   ProcessSupervisor& operator=(const ProcessSupervisor&) = delete;
 
-  /// Starts every child, then supervises until request_stop() or a failure
-  /// (see SupervisorResult::Status); returns once every child has been reaped.
+  /// Starts every child, then supervises until request_stop(), the children's
+  /// finish or a failure (see SupervisorResult::Status); returns once every
+  /// child has been reaped.
   /// Call once. Children are tied (PR_SET_PDEATHSIG) to the calling thread, which
   /// must outlive them (run() returns only after reaping them all). An inherited
   /// SIG_IGN for SIGCHLD is reset to SIG_DFL, so that exit statuses can be read.
