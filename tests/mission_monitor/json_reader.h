@@ -1,0 +1,30 @@
+// Reads the JSON the mission monitor writes, for the tests to look fields up:
+//   const JsonNode doc = parse_json(text);
+//   doc.at("planners.ugv.cycles").number
+// A small strict parser (objects, arrays, strings with simple escapes,
+// numbers, true/false/null); throws std::runtime_error at the first problem.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace flisp::test {
+
+struct JsonNode {
+  enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
+  Kind kind = Kind::kNull;
+  bool boolean = false;
+  double number = 0.0;
+  std::string text;
+  std::vector<JsonNode> elements;
+  std::map<std::string, JsonNode> members;
+
+  /// The node at a dotted path of object keys ("a.b.c"); throws naming the
+  /// missing key.
+  const JsonNode& at(const std::string& path) const;
+};
+
+JsonNode parse_json(const std::string& text);
+
+}  // namespace flisp::test
