@@ -160,6 +160,8 @@ class Checker {
     // The framework's processes acknowledge ticks on this topic in lock-step
     // mode; in simulated mode nobody does, and a clock source needs none.
     if (topic == runtime::kClockAckTopic && deployment_.clock.mode != ClockMode::kReal) return;
+    // Every process publishes its components' health and log records.
+    if (topic == runtime::kHealthTopic || topic == runtime::kLogTopic) return;
     const auto& external = deployment_.external_topics;
     if (fed || report_.unconstructed > 0 ||
         std::find(external.begin(), external.end(), topic) != external.end()) {

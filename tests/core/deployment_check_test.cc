@@ -8,6 +8,7 @@
 #include "core/component_registry.h"
 #include "core/deployment.h"
 #include "core/recording_context.h"
+#include "flisp/msg/health.h"
 #include "flisp/msg/imu.h"
 #include "flisp/msg/path.h"
 #include "flisp/msg/point_cloud.h"
@@ -70,6 +71,15 @@ class ImuSink : public Component {
   }
 };
 FLISP_REGISTER_COMPONENT("test/imu_sink", ImuSink, "reads an IMU")
+
+class HealthWatcher : public Component {
+ public:
+  explicit HealthWatcher(ComponentContext& context) : Component(context) {
+    declare_input<flisp::msg::ComponentHealth>(
+        "health", [](const MessagePtr<flisp::msg::ComponentHealth>&) {});
+  }
+};
+FLISP_REGISTER_COMPONENT("test/health_watcher", HealthWatcher, "reads component health")
 
 class PathSource : public Component {
  public:
@@ -224,6 +234,18 @@ TEST_CASE("check: a clock source's acknowledgement input is fed by the framework
   const DeploymentCheckReport real = check_deployment(deployment(clock));
   CHECK_FALSE(real.ok());
   CHECK_THAT(problems_of(real), Catch::Contains("flisp/clock_ack"));
+}
+
+TEST_CASE("check: the framework's health and log topics are fed by every process",
+          "[deployment_check]") {
+  const DeploymentCheckReport report = check_deployment(deployment(
+      "      - {name: watcher, type: test/health_watcher, remap: {health: flisp/health}}\n"));
+  INFO(problems_of(report));
+  CHECK(report.ok());
+  // Another topic of that type is still an input nobody feeds.
+  const DeploymentCheckReport unfed = check_deployment(deployment(
+      "      - {name: watcher, type: test/health_watcher, remap: {health: ops/health}}\n"));
+  CHECK_THAT(problems_of(unfed), Catch::Contains("ops/health"));
 }
 
 TEST_CASE("check: an unpaced clock without lock-step is refused", "[deployment_check]") {
