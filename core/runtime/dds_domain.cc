@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/rtps/common/Guid.h>
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <mutex>
@@ -41,62 +42,6 @@ std::string to_text(const dds::GenericDataQosPolicy& data) {
   return std::string(data.dataVec().begin(), data.dataVec().end());
 }
 
-// Matched remote endpoints of one writer or reader, kept by its listener.
-class MatchSet {
- public:
-  MatchSet(const rtps::GUID_t& own_guid) : own_guid_(own_guid) {}
-  void update(const dds::InstanceHandle_t& handle, int change) {
-    const rtps::GUID_t guid = rtps::iHandle2GUID(handle);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (change > 0) {
-      matched_.insert(guid);
-    } else if (change < 0) {
-      matched_.erase(guid);
-    }
-    count_ = matched_.size();
-  }
-  std::vector<RemoteEndpoint> endpoints() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    std::vector<RemoteEndpoint> result;
-    for (const auto& guid : matched_) {
-      result.push_back(RemoteEndpoint{to_text(guid), guid.is_on_same_host_as(own_guid_), ""});
-    }
-    return result;
-  }
-  std::size_t count() const { return count_.load(std::memory_order_relaxed); }
-
- private:
-  rtps::GUID_t own_guid_;
-  mutable std::mutex mutex_;
-  std::set<rtps::GUID_t> matched_;
-  std::atomic<std::size_t> count_{0};  // matched_.size(), read without the lock
-};
-
-class WriterListener : public dds::DataWriterListener {
- public:
-  explicit WriterListener(MatchSet& matches) : matches_(matches) {}
-  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) override {
-    matches_.update(info.last_subscription_handle, info.current_count_change);
-  }
-
- private:
-  MatchSet& matches_;
-};
-
-class ReaderListener : public dds::DataReaderListener {
- public:
-  ReaderListener(MatchSet& matches, std::function<void(dds::DataReader*)> on_data)
-      : matches_(matches), on_data_(std::move(on_data)) {}
-  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) override {
-    matches_.update(info.last_publication_handle, info.current_count_change);
-  }
-  void on_data_available(dds::DataReader* reader) override { on_data_(reader); }
-
- private:
-  MatchSet& matches_;
-  std::function<void(dds::DataReader*)> on_data_;
-};
-
 }  // namespace
 
 struct DdsDomain::Impl : public dds::DomainParticipantListener {
@@ -114,12 +59,25 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
   std::map<std::string, TopicEntry> topics;
   std::map<std::string, dds::TypeSupport> types;
 
+  // Our participant's group: its name up to and including the last '/'
+  // ("<deployment>/" for a process); empty when the name has no '/'.
+  std::string peer_group;
+
   mutable std::mutex discovery_mutex;
   std::map<rtps::GUID_t, DiscoveredEndpoint> endpoints;
   std::map<rtps::GuidPrefix_t, std::pair<std::string, std::string>> participants;  // name, info
+  std::atomic<uint64_t> participants_version{0};  // incremented after each change of `participants`
   std::set<std::string> used_topics;  // topics we read or write, for the hash check
   std::map<std::string, std::string> used_type_names;  // topic -> our DDS type name
   TypeMismatchHandler on_mismatch;
+
+  // A participant of our group (discovery_mutex held).
+  bool is_peer(const rtps::GuidPrefix_t& prefix) const {
+    const auto it = participants.find(prefix);
+    if (peer_group.empty() || it == participants.end()) return false;
+    const std::string& name = it->second.first;
+    return name.size() > peer_group.size() && name.compare(0, peer_group.size(), peer_group) == 0;
+  }
 
   dds::Topic* acquire_topic(const std::string& name, const std::string& type_name,
                             const std::function<dds::TopicDataType*()>& make_type) {
@@ -199,6 +157,7 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
     if (info.status == rtps::ParticipantDiscoveryInfo::REMOVED_PARTICIPANT ||
         info.status == rtps::ParticipantDiscoveryInfo::DROPPED_PARTICIPANT) {
       participants.erase(prefix);
+      ++participants_version;
       for (auto it = endpoints.begin(); it != endpoints.end();) {
         it = it->first.guidPrefix == prefix ? endpoints.erase(it) : std::next(it);
       }
@@ -206,6 +165,7 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
     }
     participants[prefix] = {info.info.m_participantName.to_string(),
                             to_text(info.info.m_userData)};
+    ++participants_version;
     for (auto& [guid, endpoint] : endpoints) {
       if (guid.guidPrefix == prefix) {
         endpoint.participant = participants[prefix].first;
@@ -244,13 +204,89 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
 
 namespace {
 
+// Matched remote endpoints of one writer or reader, kept by its listener.
+class MatchSet {
+ public:
+  explicit MatchSet(const DdsDomain::Impl& domain)
+      : domain_(domain), own_guid_(domain.participant->guid()) {}
+  void update(const dds::InstanceHandle_t& handle, int change) {
+    const rtps::GUID_t guid = rtps::iHandle2GUID(handle);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (change > 0) {
+      matched_.insert(guid);
+    } else if (change < 0) {
+      matched_.erase(guid);
+    }
+    count_ = matched_.size();
+    ++version_;
+  }
+  std::vector<RemoteEndpoint> endpoints() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<RemoteEndpoint> result;
+    for (const auto& guid : matched_) {
+      result.push_back(RemoteEndpoint{to_text(guid), guid.is_on_same_host_as(own_guid_), ""});
+    }
+    return result;
+  }
+  std::size_t count() const { return count_.load(std::memory_order_relaxed); }
+  // Matched endpoints in peer participants. Counted again only after a match
+  // or a participant changed (the publish path calls this for every sample).
+  std::size_t peer_count() const {
+    const uint64_t participants = domain_.participants_version.load();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (peers_counted_at_ != std::make_pair(version_, participants)) {
+      std::lock_guard<std::mutex> discovery_lock(domain_.discovery_mutex);
+      peer_count_ = static_cast<std::size_t>(
+          std::count_if(matched_.begin(), matched_.end(),
+                        [&](const rtps::GUID_t& guid) { return domain_.is_peer(guid.guidPrefix); }));
+      peers_counted_at_ = {version_, participants};
+    }
+    return peer_count_;
+  }
+
+ private:
+  const DdsDomain::Impl& domain_;
+  rtps::GUID_t own_guid_;
+  mutable std::mutex mutex_;
+  std::set<rtps::GUID_t> matched_;
+  std::atomic<std::size_t> count_{0};  // matched_.size(), read without the lock
+  uint64_t version_ = 1;               // of matched_
+  mutable std::size_t peer_count_ = 0;
+  mutable std::pair<uint64_t, uint64_t> peers_counted_at_{0, 0};  // (version_, participants)
+};
+
+class WriterListener : public dds::DataWriterListener {
+ public:
+  explicit WriterListener(MatchSet& matches) : matches_(matches) {}
+  void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& info) override {
+    matches_.update(info.last_subscription_handle, info.current_count_change);
+  }
+
+ private:
+  MatchSet& matches_;
+};
+
+class ReaderListener : public dds::DataReaderListener {
+ public:
+  ReaderListener(MatchSet& matches, std::function<void(dds::DataReader*)> on_data)
+      : matches_(matches), on_data_(std::move(on_data)) {}
+  void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& info) override {
+    matches_.update(info.last_publication_handle, info.current_count_change);
+  }
+  void on_data_available(dds::DataReader* reader) override { on_data_(reader); }
+
+ private:
+  MatchSet& matches_;
+  std::function<void(dds::DataReader*)> on_data_;
+};
+
 class Writer : public DdsWriter {
  public:
   Writer(DdsDomain::Impl& domain, const std::string& topic_name, dds::Topic* topic,
          const QoS& qos, const std::vector<uint8_t>& user_data)
       : domain_(domain),
         topic_name_(topic_name),
-        matches_(domain.participant->guid()),
+        matches_(domain),
         listener_(matches_) {
     dds::DataWriterQos dds_qos = writer_qos(qos, user_data);
     if (!domain.shared_memory) dds_qos.data_sharing().off();  // no shared memory at all
@@ -272,6 +308,7 @@ class Writer : public DdsWriter {
   }
   std::vector<RemoteEndpoint> matched_readers() const override { return matches_.endpoints(); }
   std::size_t matched_reader_count() const override { return matches_.count(); }
+  std::size_t matched_peer_reader_count() const override { return matches_.peer_count(); }
 
  private:
   DdsDomain::Impl& domain_;
@@ -288,7 +325,7 @@ class Reader : public DdsReader {
          std::function<void(void*, const dds::SampleInfo&)> deliver)
       : domain_(domain),
         topic_name_(topic_name),
-        matches_(domain.participant->guid()),
+        matches_(domain),
         listener_(matches_, [this](dds::DataReader* reader) { drain(reader); }),
         create_(std::move(create)),
         destroy_(std::move(destroy)),
@@ -338,6 +375,8 @@ DdsDomain::DdsDomain(uint32_t domain_id, const TransportSpec& transport,
                      const std::string& participant_name, const std::string& participant_info)
     : impl_(std::make_unique<Impl>()) {
   impl_->shared_memory = transport.shared_memory;
+  const std::size_t slash = participant_name.rfind('/');
+  impl_->peer_group = slash == std::string::npos ? "" : participant_name.substr(0, slash + 1);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   // The listener is attached after the pointer is stored: discovery callbacks use it.
   impl_->participant = factory->create_participant(

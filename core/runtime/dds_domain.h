@@ -53,6 +53,9 @@ class DdsWriter {
   virtual std::vector<RemoteEndpoint> matched_readers() const = 0;
   /// Number of matched readers in other participants; cheap (publish path).
   virtual std::size_t matched_reader_count() const = 0;
+  /// Number of those in peer participants (DdsDomain); cheap unless a match or
+  /// a participant changed since the last call.
+  virtual std::size_t matched_peer_reader_count() const = 0;
   bool has_matched_readers() const { return matched_reader_count() > 0; }
 };
 
@@ -68,6 +71,10 @@ using TypeMismatchHandler =
     std::function<void(const std::string& topic, const std::string& ours, const std::string& theirs,
                        const std::string& remote_participant)>;
 
+/// Participant names are "<group>/<member>": a process of a deployment is
+/// "<deployment>/<process>". Participants of our own group are our peers;
+/// others (`flisp topic`'s "flisp-topic-tool", any program not of the
+/// deployment) are not, and a participant whose name has no '/' has no peers.
 class DdsDomain {
  public:
   /// Creates the participant. `participant_info` is advertised as user data.

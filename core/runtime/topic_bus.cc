@@ -56,10 +56,14 @@ void TopicPublisher::publish(const ErasedMessage& message) {
   channel_->deliver_locally(message);
   std::lock_guard<std::mutex> lock(channel_->dds_mutex);
   if (channel_->writer == nullptr) return;
-  const std::size_t readers = channel_->writer->matched_reader_count();
-  if (readers == 0) return;  // nobody in another process: no serialisation
+  // Nobody in another process: no serialisation.
+  if (channel_->writer->matched_reader_count() == 0) return;
+  // Only the deployment's processes acknowledge what they receive: a tool's
+  // reader (flisp topic echo/hz) counted here would hold the lock-step barrier
+  // until every later step was forced.
+  const std::size_t peers = channel_->writer->matched_peer_reader_count();
   channel_->writer->write(message.get());
-  if (channel_->counted) channel_->samples_sent->fetch_add(readers);
+  if (channel_->counted) channel_->samples_sent->fetch_add(peers);
 }
 
 PortRoute TopicPublisher::route(bool shared_memory) const {

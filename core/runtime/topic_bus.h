@@ -65,7 +65,9 @@ class TopicBus {
   /// Deletes every DDS writer and reader; publishing becomes local only.
   void disconnect();
 
-  /// Samples written to, and received from, other processes (lock-step accounting).
+  /// Samples written to, and received from, other processes (lock-step
+  /// accounting). A sample written counts once per matched reader in a process
+  /// of the same deployment (DdsDomain's peers), never for tools' readers.
   uint64_t samples_sent() const { return samples_sent_; }
   uint64_t samples_received() const { return samples_received_; }
   /// Topics whose samples count for lock-step accounting (component data, not
