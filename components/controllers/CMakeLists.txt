@@ -1,7 +1,8 @@
-# flisp_controllers: the feed-forward PD outer loops of both vehicles and the
-# followers' hold logic (docs/trajectories.md); no DDS, no framework. The
-# ugv/ and uav/trajectory_follower components are in component/.
+# flisp_controllers: the feed-forward PD outer loops of both vehicles, the
+# followers' hold logic and the UAV's state in odom (docs/trajectories.md); no
+# DDS, no framework. The ugv/ and uav/trajectory_follower components are in
+# component/.
 flisp_library(flisp_controllers
-  SOURCES ugv_pd_controller.cc uav_pd_controller.cc hold_decision.cc
+  SOURCES ugv_pd_controller.cc uav_pd_controller.cc uav_state_in_odom.cc hold_decision.cc
   LIBS flisp_trajectory Eigen3::Eigen)
 add_subdirectory(component)

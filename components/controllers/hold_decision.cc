@@ -11,6 +11,7 @@ std::string hold_reason(const FollowerInputs& inputs, const HoldLimits& limits) 
     why << "vehicle state stale (" << *inputs.state_age_s << " s old)";
     return why.str();
   }
+  if (!inputs.state_problem.empty()) return "vehicle state: " + inputs.state_problem;
   if (!inputs.path_age_s) return "no path received";
   if (!inputs.path_problem.empty()) return "path: " + inputs.path_problem;
   if (*inputs.path_age_s > limits.path_timeout_s) {

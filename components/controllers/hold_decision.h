@@ -12,6 +12,7 @@ struct FollowerInputs {
   std::string path_problem;              ///< non-empty: the last path was BLOCKED or INVALID (why)
   std::optional<double> state_age_s;     ///< since the last vehicle state's stamp
   bool have_trajectory = false;          ///< a usable trajectory exists
+  std::string state_problem;             ///< non-empty: the fresh state cannot be used (why)
 };
 
 struct HoldLimits {

@@ -7,9 +7,9 @@
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3
 #   build/apps/flisp topic echo sim/ugv/progress --deployment config/missions/tunnel.yaml
 # Both vehicles start at station ${start} (the world's own start poses are
-# overridden), so that the UAV follower's odom_from_pose (sim/uav gives the
-# world frame, the UGV's odom is the world shifted to the UGV's start) is
-# known here: odom = world - (start, 0, 0) on a first segment along x.
+# overridden), the UAV above the UGV. The UAV follower gets the UAV relative to
+# the UGV (sim/uav_tracker, the gimbal tracker's stand-in) and composes it with
+# the UGV's odometry, so it needs no world-to-odom offset.
 name: tunnel
 domain_id: ${domain}
 arguments:
@@ -17,9 +17,10 @@ arguments:
   world: {default: config/worlds/field_site.yaml, help: "world file (docs/worlds.md)"}
   pace: {default: fast, choices: {fast: 0, realtime: 1}, help: "clock pace (sim_clock real_time_factor)"}
   speed: {default: "1.0", help: "UGV cruise speed, m/s (ugv follower cruise.speed_mps and limits.max_speed_mps)"}
-  ack_timeout: {default: "5", help: "sim_clock ack_timeout_s; 0.01 while watching with flisp topic echo/hz (their readers stall the lock-step barrier for good)"}
+  ack_timeout: {default: "5", help: "sim_clock ack_timeout_s: wall-clock wait for a step before it is forced"}
   seed: {default: "1", help: seed of every simulator noise source}
-  duration: {default: "0", help: "stop the clock after this much simulated time, s (0 = never)"}
+  duration: {default: "0", help: "the monitor ends the mission after this much simulated time, s (0 = never; exit 81)"}
+  summary: {default: /tmp/flisp_mission.json, help: "JSON file the mission monitor writes its summary to"}
   start: {default: "10", help: "start station of both vehicles, m; on the first straight segment"}
 clock: {mode: lockstep, topic: flisp/clock}
 transport:
@@ -31,7 +32,7 @@ processes:
       # ---------------------------------------------------------- simulator
       - name: clock
         type: core/sim_clock
-        params: {step_s: 0.01, real_time_factor: ${pace}, duration_s: ${duration}, ack_timeout_s: ${ack_timeout}, lockstep_processes: [mission]}
+        params: {step_s: 0.01, real_time_factor: ${pace}, ack_timeout_s: ${ack_timeout}, lockstep_processes: [mission]}
         remap: {clock: flisp/clock, clock_ack: flisp/clock_ack}
       - name: sim_ugv
         type: sim/ugv
@@ -55,6 +56,11 @@ processes:
           start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0, height_m: 3.0}
         remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth,
                 collision: sim/uav/collision}
+      # The gimbal tracker's stand-in: the UAV relative to the UGV's body.
+      - name: uav_tracker
+        type: sim/uav_tracker
+        remap: {ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,
+                relative_pose: uav/relative_pose}
       # ----------------------------------------------------------- planners
       - name: ugv_planner
         type: ugv/flisp_planner
@@ -73,7 +79,20 @@ processes:
                 trajectory: ugv/trajectory}
       - name: uav_follower
         type: uav/trajectory_follower
-        params:
-          odom_from_pose: {x_m: -${start}}
-        remap: {path: uav/path, ugv_odometry: ugv/odometry, uav_pose: sim/uav/ground_truth,
+        params: {uav_pose_reference: ugv_base}
+        remap: {path: uav/path, ugv_odometry: ugv/odometry, uav_pose: uav/relative_pose,
                 setpoint: uav/setpoint, trajectory: uav/trajectory}
+      # ------------------------------------------------------------ monitor
+      # Shows the mission's progress, ends it (exit 0 at the end of the tunnel,
+      # 81 after --duration, 82 when the UGV stalls) and writes its summary.
+      - name: monitor
+        type: mission/monitor
+        params:
+          world: "${world}"
+          summary: {path: "${summary}"}
+          end: {max_duration_s: ${duration}}
+        remap: {progress: sim/ugv/progress, ugv_truth: sim/ugv/ground_truth,
+                uav_truth: sim/uav/ground_truth, ugv_status: ugv/status, uav_status: uav/status,
+                ugv_path: ugv/path, uav_path: uav/path, ugv_setpoint: ugv/cmd_vel,
+                uav_setpoint: uav/setpoint, ugv_collision: sim/ugv/collision,
+                uav_collision: sim/uav/collision, health: flisp/health}

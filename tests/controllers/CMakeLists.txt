@@ -1,10 +1,13 @@
 # Tests of flisp_controllers (components/controllers): closed loops with the
-# simulator's vehicle models, saturation, hold.
+# simulator's vehicle models, saturation, hold, the UAV's state in odom; and the
+# followers' nearest-stamp lookup.
 flisp_test(controllers_test
-  SOURCES ugv_controller_test.cc uav_controller_test.cc hold_decision_test.cc
-  LIBS flisp_controllers flisp_sim_ugv flisp_sim_uav LABELS controllers TIMEOUT 60)
+  SOURCES ugv_controller_test.cc uav_controller_test.cc uav_state_in_odom_test.cc
+          nearest_stamp_test.cc hold_decision_test.cc
+  LIBS flisp_controllers flisp_sim_ugv flisp_sim_uav flisp_core flisp_msgs LABELS controllers TIMEOUT 60)
 
-# The followers in a framework process with sim/ugv and sim/uav; DDS domains 65-69.
+# The followers in a framework process with sim/ugv, sim/uav and sim/uav_tracker;
+# DDS domains 65-68 and 174.
 flisp_test(trajectory_follower_component_test
   SOURCES follower_component_test.cc
   LIBS flisp_runtime flisp_test_support flisp_controllers LABELS controllers TIMEOUT 600)

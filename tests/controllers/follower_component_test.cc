@@ -1,7 +1,10 @@
 // ugv/ and uav/trajectory_follower in a framework process, closing the loop
 // around sim/ugv and sim/uav on the straight world under the lock-step clock.
-// A feeder plays the planner: every 0.1 s it sends a fixed odom-frame path,
-// expressed in the LiDAR frame at the latest odometry's stamp. DDS domains 65-69.
+// A feeder plays the planner: every 0.1 s it sends a fixed path, expressed in
+// the LiDAR frame at the latest pose's stamp: the odometry's for the UGV (the
+// path is fixed in odom), the ground truth's for the UAV (fixed in the world,
+// as a planner seeing the tunnel makes it). The UAV follower gets the UAV
+// relative to the UGV from sim/uav_tracker. DDS domains 65-68 and 174.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -32,6 +35,7 @@ using namespace std::chrono_literals;
 struct Recorded {
   std::mutex mutex;
   std::vector<msg::Odometry> ugv_truth;
+  std::vector<msg::Odometry> ugv_odometry;
   std::vector<msg::Odometry> uav_truth;
   std::vector<msg::VelocitySetpoint> cmd_vel;
   std::vector<msg::VelocitySetpoint> uav_setpoints;
@@ -39,6 +43,7 @@ struct Recorded {
   void clear() {
     std::lock_guard<std::mutex> lock(mutex);
     ugv_truth.clear();
+    ugv_odometry.clear();
     uav_truth.clear();
     cmd_vel.clear();
     uav_setpoints.clear();
@@ -56,7 +61,9 @@ struct FeederParams {
   double height_m = 3.0;
   double blocked_after_s = 1e9;  // from then on the path is BLOCKED
   double shift_m = 0.0;          // a lane change to the left between x = 4 and 10 m
+  double x0_m = 0.0;             // where x = 0 of the path is along x
   void declare(core::ParameterDeclaration& d) {
+    d.field("x0_m", x0_m, "path origin along x of the frame its poses come in [m]").range(-100.0, 100.0);
     d.field("shift_m", shift_m, "lateral shift of the path's second half [m]").range(-3.0, 3.0);
     d.field("kind", kind, "ugv or uav").one_of({"ugv", "uav"});
     d.field("length_m", length_m, "path length [m]").range(1.0, 100.0);
@@ -77,6 +84,7 @@ class Feeder : public core::Component {
   explicit Feeder(core::ComponentContext& context)
       : Component(context), params_(declare_parameters<FeederParams>()) {
     path_out_ = declare_output<msg::Path>("path");
+    // The UGV's odometry or ground truth: the path is fixed in that one's frame.
     declare_input<msg::Odometry>("odometry",
                                  [this](const core::MessagePtr<msg::Odometry>& m) { latest_ = m; });
     declare_timer("plan", 0.1, [this] { plan(); });
@@ -96,7 +104,8 @@ class Feeder : public core::Component {
     if (blocked) path.reason("person ahead");
     const double z = params_.kind == "uav" ? params_.height_m : 0.0;
     for (double x = 1.0; x <= params_.length_m + 1e-9; x += 1.0) {
-      const Eigen::Vector3d p = lidar_from_odom * Eigen::Vector3d(x, lane_y(x, params_.shift_m), z);
+      const Eigen::Vector3d p =
+          lidar_from_odom * Eigen::Vector3d(params_.x0_m + x, lane_y(x, params_.shift_m), z);
       msg::PoseStamped pose;
       pose.header() = path.header();
       pose.pose().position().x(p.x());
@@ -114,10 +123,39 @@ class Feeder : public core::Component {
   std::optional<core::TimeNs> first_;
 };
 
+struct DriveParams {
+  double speed_mps = 0.5;
+  void declare(core::ParameterDeclaration& d) {
+    d.field("speed_mps", speed_mps, "forward speed commanded [m/s]").range(0.0, 1.5);
+  }
+  std::string validate() const { return ""; }
+};
+
+// Drives the UGV straight ahead at a constant speed.
+class Drive : public core::Component {
+ public:
+  explicit Drive(core::ComponentContext& context)
+      : Component(context), params_(declare_parameters<DriveParams>()) {
+    cmd_vel_out_ = declare_output<msg::VelocitySetpoint>("cmd_vel");
+    declare_timer("drive", 0.05, [this] {
+      msg::VelocitySetpoint cmd;
+      cmd.header().stamp(core::to_msg_time(clock().now()));
+      cmd.header().frame_id("base_link");
+      cmd.linear().x(params_.speed_mps);
+      cmd_vel_out_.publish(std::move(cmd));
+    });
+  }
+
+ private:
+  DriveParams params_;
+  core::Output<msg::VelocitySetpoint> cmd_vel_out_;
+};
+
 class Recorder : public core::Component {
  public:
   explicit Recorder(core::ComponentContext& context) : Component(context) {
     keep<msg::Odometry>("ugv_truth", &Recorded::ugv_truth);
+    keep<msg::Odometry>("ugv_odometry", &Recorded::ugv_odometry);
     keep<msg::Odometry>("uav_truth", &Recorded::uav_truth);
     keep<msg::VelocitySetpoint>("cmd_vel", &Recorded::cmd_vel);
     keep<msg::VelocitySetpoint>("uav_setpoint", &Recorded::uav_setpoints);
@@ -141,8 +179,7 @@ constexpr const char* kNoDrift =
     "odometry: {encoder_scale_error: 0}, imu: {gyro_noise_rps: 0, gyro_bias_rps: 0, "
     "gyro_bias_walk_rps_per_sqrt_s: 0, vibration: {gyro_rps_per_mps: 0}}";
 
-std::string deployment(int domain, double duration_s, const std::string& ugv_follower,
-                       const std::string& feeder, bool uav) {
+std::string deployment_head(int domain, double duration_s, const std::string& ugv_params) {
   const std::string world = flisp::test::source_path("config/worlds/straight.yaml");
   std::ostringstream y;
   y << "name: follower_test\ndomain_id: " << domain << "\n"
@@ -153,25 +190,57 @@ std::string deployment(int domain, double duration_s, const std::string& ugv_fol
     << ", lockstep_processes: [only]}\n"
     << "        remap: {clock: flisp/clock, clock_ack: flisp/clock_ack}\n"
     << "      - name: ugv\n        type: sim/ugv\n"
-    << "        params: {world: " << world << ", " << kNoDrift << "}\n"
-    << "        remap: {cmd_vel: ugv/cmd_vel, odometry: ugv/odom, ground_truth: sim/ugv/ground_truth}\n"
+    << "        params: {world: " << world << ", " << ugv_params << "}\n"
+    << "        remap: {cmd_vel: ugv/cmd_vel, odometry: ugv/odom, ground_truth: sim/ugv/ground_truth}\n";
+  return y.str();
+}
+
+std::string recorder(const std::string& trajectory_topic) {
+  return "      - name: recorder\n        type: test/follower_recorder\n"
+         "        remap: {ugv_truth: sim/ugv/ground_truth, ugv_odometry: ugv/odom,\n"
+         "                uav_truth: sim/uav/ground_truth, cmd_vel: ugv/cmd_vel,\n"
+         "                uav_setpoint: uav/setpoint, trajectory: " + trajectory_topic + "}\n";
+}
+
+// The UGV follower drives sim/ugv along the feeder's path (fixed in odom).
+std::string deployment(int domain, double duration_s, const std::string& ugv_follower,
+                       const std::string& feeder) {
+  std::ostringstream y;
+  y << deployment_head(domain, duration_s, kNoDrift)
     << "      - name: feeder\n        type: test/follower_path_feeder\n        params: " << feeder << "\n"
-    << "        remap: {odometry: ugv/odom, path: " << (uav ? "uav/path" : "ugv/path") << "}\n";
-  if (uav) {
-    y << "      - name: uav\n        type: sim/uav\n        params: {world: " << world << "}\n"
-      << "        remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth}\n"
-      << "      - name: uav_follower\n        type: uav/trajectory_follower\n"
-      << "        params: {odom_from_pose: {x_m: -10}}\n"  // the UGV starts at station 10
-      << "        remap: {path: uav/path, ugv_odometry: ugv/odom, uav_pose: sim/uav/ground_truth,\n"
-      << "                setpoint: uav/setpoint, trajectory: uav/trajectory}\n";
-  } else {
-    y << "      - name: follower\n        type: ugv/trajectory_follower\n        params: " << ugv_follower
-      << "\n        remap: {path: ugv/path, odometry: ugv/odom, cmd_vel: ugv/cmd_vel, trajectory: ugv/trajectory}\n";
+    << "        remap: {odometry: ugv/odom, path: ugv/path}\n"
+    << "      - name: follower\n        type: ugv/trajectory_follower\n        params: " << ugv_follower
+    << "\n        remap: {path: ugv/path, odometry: ugv/odom, cmd_vel: ugv/cmd_vel, trajectory: ugv/trajectory}\n"
+    << recorder("ugv/trajectory");
+  return y.str();
+}
+
+// The UAV follower flies sim/uav along a 12 m path at 3 m, fixed in the world
+// from station 10 (where both vehicles start), given relative to the UGV by
+// sim/uav_tracker; the UGV's odometry (`ugv_params`) places both; a
+// `drive_mps` > 0 drives the UGV along underneath.
+std::string uav_deployment(int domain, double duration_s, const std::string& ugv_params,
+                           double drive_mps) {
+  std::ostringstream y;
+  y << deployment_head(domain, duration_s, ugv_params);
+  if (drive_mps > 0.0) {
+    y << "      - {name: drive, type: test/constant_drive, params: {speed_mps: " << drive_mps
+      << "}, remap: {cmd_vel: ugv/cmd_vel}}\n";
   }
-  y << "      - name: recorder\n        type: test/follower_recorder\n"
-    << "        remap: {ugv_truth: sim/ugv/ground_truth, uav_truth: sim/uav/ground_truth,\n"
-    << "                cmd_vel: ugv/cmd_vel, uav_setpoint: uav/setpoint, trajectory: "
-    << (uav ? "uav/trajectory" : "ugv/trajectory") << "}\n";
+  y << "      - name: feeder\n        type: test/follower_path_feeder\n"
+    << "        params: {kind: uav, length_m: 12, height_m: 3, x0_m: 10}\n"
+    << "        remap: {odometry: sim/ugv/ground_truth, path: uav/path}\n"
+    << "      - name: uav\n        type: sim/uav\n"
+    << "        params: {world: " << flisp::test::source_path("config/worlds/straight.yaml") << "}\n"
+    << "        remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth}\n"
+    << "      - name: tracker\n        type: sim/uav_tracker\n"
+    << "        remap: {ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,\n"
+    << "                relative_pose: uav/relative_pose}\n"
+    << "      - name: uav_follower\n        type: uav/trajectory_follower\n"
+    << "        params: {uav_pose_reference: ugv_base}\n"
+    << "        remap: {path: uav/path, ugv_odometry: ugv/odom, uav_pose: uav/relative_pose,\n"
+    << "                setpoint: uav/setpoint, trajectory: uav/trajectory}\n"
+    << recorder("uav/trajectory");
   return y.str();
 }
 
@@ -197,7 +266,7 @@ void run(const std::string& yaml, double duration_s) {
 TEST_CASE("ugv/trajectory_follower drives sim/ugv along a path given in the LiDAR frame",
           "[follower_component]") {
   // A 1 m lane change to the left in the middle of a 14 m path.
-  run(deployment(65, 30.0, "{}", "{kind: ugv, length_m: 14, shift_m: 1.0}", false), 30.0);
+  run(deployment(65, 30.0, "{}", "{kind: ugv, length_m: 14, shift_m: 1.0}"), 30.0);
   std::lock_guard<std::mutex> lock(recorded().mutex);
   const auto& truth = recorded().ugv_truth;
   REQUIRE(truth.size() > 100);
@@ -229,8 +298,7 @@ TEST_CASE("ugv/trajectory_follower drives sim/ugv along a path given in the LiDA
 }
 
 TEST_CASE("ugv/trajectory_follower cruise: constant speed, variation reported", "[follower_component]") {
-  run(deployment(66, 30.0, "{cruise: {enabled: true, speed_mps: 0.8}}", "{kind: ugv, length_m: 20}", false),
-      30.0);
+  run(deployment(66, 30.0, "{cruise: {enabled: true, speed_mps: 0.8}}", "{kind: ugv, length_m: 20}"), 30.0);
   std::lock_guard<std::mutex> lock(recorded().mutex);
   const auto& truth = recorded().ugv_truth;
   REQUIRE(truth.size() > 100);
@@ -257,7 +325,7 @@ TEST_CASE("ugv/trajectory_follower cruise: constant speed, variation reported", 
 
 TEST_CASE("ugv/trajectory_follower holds with the reason when the path is BLOCKED",
           "[follower_component]") {
-  run(deployment(67, 8.0, "{}", "{kind: ugv, length_m: 14, blocked_after_s: 3}", false), 8.0);
+  run(deployment(67, 8.0, "{}", "{kind: ugv, length_m: 14, blocked_after_s: 3}"), 8.0);
   std::lock_guard<std::mutex> lock(recorded().mutex);
   const auto& cmd = recorded().cmd_vel;
   REQUIRE(cmd.size() > 100);
@@ -269,25 +337,58 @@ TEST_CASE("ugv/trajectory_follower holds with the reason when the path is BLOCKE
   CHECK(std::abs(truth.back().twist().linear().x()) < 0.05);  // braked to a stop
 }
 
-TEST_CASE("uav/trajectory_follower flies sim/uav along a path placed with the UGV's odometry",
-          "[follower_component]") {
-  run(deployment(68, 20.0, "", "{kind: uav, length_m: 12, height_m: 3}", true), 20.0);
-  std::lock_guard<std::mutex> lock(recorded().mutex);
+// The UAV flew the world-fixed path: along world x at y 0, z 3 m, to x 22 m;
+// body-frame setpoints at 20 Hz.
+void check_uav_flew_the_path() {
   const auto& truth = recorded().uav_truth;
   REQUIRE(truth.size() > 100);
-  double lateral = 0.0;
+  double deviation = 0.0;
   for (const auto& o : truth) {
-    lateral = std::max({lateral, std::abs(o.pose().position().y()), std::abs(o.pose().position().z() - 3.0)});
+    deviation = std::max({deviation, std::abs(o.pose().position().y()), std::abs(o.pose().position().z() - 3.0)});
   }
   const auto& end = truth.back().pose().position();
-  INFO("end " << end.x() << " " << end.y() << " " << end.z() << ", max deviation " << lateral);
-  CHECK(end.x() == Approx(22.0).margin(0.2));  // odom x 12 = world x 22
-  CHECK(lateral < 0.2);
+  INFO("end " << end.x() << " " << end.y() << " " << end.z() << ", max deviation " << deviation);
+  CHECK(end.x() == Approx(22.0).margin(0.2));
+  CHECK(deviation < 0.2);
   const auto& sp = recorded().uav_setpoints;
   REQUIRE(sp.size() > 10);
   const double span = seconds_of(sp.back().header()) - seconds_of(sp.front().header());
   CHECK(sp.size() / span > 19.5);
-  CHECK(sp.back().header().frame_id() == "world");
+  CHECK(sp.back().header().frame_id() == "base_link");
+}
+
+TEST_CASE("uav/trajectory_follower flies sim/uav along a path, the UAV given relative to the UGV",
+          "[follower_component]") {
+  run(uav_deployment(68, 20.0, kNoDrift, 0.0), 20.0);
+  std::lock_guard<std::mutex> lock(recorded().mutex);
+  check_uav_flew_the_path();
+}
+
+TEST_CASE("uav/trajectory_follower flies the path however far the UGV's odometry drifts",
+          "[follower_component]") {
+  // Wheel speeds read 10 % high and a gyro bias, while the UGV drives 0.5 m/s
+  // underneath: its odometry is soon off by a metre. Paths and the UAV are
+  // both placed with it, so the error cancels.
+  run(uav_deployment(174, 20.0, "seed: 3, odometry: {encoder_scale_error: 0.1}, imu: {gyro_bias_rps: 0.02}",
+                     0.5),
+      20.0);
+  std::lock_guard<std::mutex> lock(recorded().mutex);
+  const auto& odometry = recorded().ugv_odometry;
+  const auto& ugv_truth = recorded().ugv_truth;
+  REQUIRE(odometry.size() > 100);
+  REQUIRE(ugv_truth.size() > 100);
+  // odom is the UGV's start pose: at station 10 of the straight world, facing +x.
+  const msg::Odometry& last = odometry.back();
+  const auto truth = std::find_if(ugv_truth.begin(), ugv_truth.end(), [&](const msg::Odometry& o) {
+    return core::stamp_of(o) == core::stamp_of(last);
+  });
+  REQUIRE(truth != ugv_truth.end());
+  const auto& t = truth->pose().position();
+  const auto& o = last.pose().position();
+  const double drift = std::hypot(o.x() - (t.x() - 10.0), o.y() - t.y());
+  INFO("UGV travelled " << t.x() - 10.0 << " m, odometry off by " << drift << " m");
+  CHECK(drift > 0.5);
+  check_uav_flew_the_path();
 }
 
 }  // namespace
@@ -295,5 +396,7 @@ TEST_CASE("uav/trajectory_follower flies sim/uav along a path placed with the UG
 
 FLISP_REGISTER_COMPONENT("test/follower_path_feeder", flisp::control::test::Feeder,
                          "a fixed path in the LiDAR frame at the odometry's stamp")
+FLISP_REGISTER_COMPONENT("test/constant_drive", flisp::control::test::Drive,
+                         "drives the UGV straight ahead at a constant speed")
 FLISP_REGISTER_COMPONENT("test/follower_recorder", flisp::control::test::Recorder,
                          "keeps the followers' and vehicles' outputs")

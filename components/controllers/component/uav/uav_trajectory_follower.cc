@@ -4,17 +4,21 @@
 // odometry at that stamp and the base_link -> LiDAR mount, and replanned from
 // the state commanded now as a cubic non-uniform B-spline with eq. 40's
 // curvature-aware time allocation. A timer runs the feed-forward PD
-// controller on the UAV's pose (`uav_pose`: the simulator's ground truth or,
-// later, the tracker's estimate; the deployment picks the topic) and publishes
-// world-frame velocity setpoints; it holds when the path says stop or an input
-// is stale. docs/components/trajectory_follower.md.
+// controller on the UAV's state in odom and publishes velocity setpoints in the
+// UAV's body frame; it holds when the path says stop or an input is stale.
+// `uav_pose` is either in odom, or the UAV relative to the UGV's base_link (the
+// gimbal tracker's estimate; sim/uav_tracker in simulation), composed with the
+// UGV odometry nearest its stamp. docs/components/trajectory_follower.md.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "components/controllers/component/follower_messages.h"
+#include "components/controllers/component/nearest_stamp.h"
 #include "components/controllers/hold_decision.h"
 #include "components/controllers/uav_pd_controller.h"
+#include "components/controllers/uav_state_in_odom.h"
 #include "components/trajectory/bspline_trajectory.h"
 #include "components/trajectory/path_ahead.h"
 #include "core/component.h"
@@ -40,21 +44,24 @@ struct UavFollowerParams {
   UavControllerParams controller;
   double trajectory_period_s = 0.5;
   double trajectory_step_s = 0.5;
+  std::string uav_pose_reference = "odom";  ///< odom | ugv_base
   std::string odom_frame = "odom";
   std::string lidar_frame = "os_lidar";
-  std::string setpoint_frame = "world";
-  Mount odom_from_pose;  ///< only x, y, z, yaw used
-
+  std::string uav_body_frame = "base_link";
 
   void declare(core::ParameterDeclaration& d) {
     d.field("rate_hz", rate_hz, "setpoint rate [Hz]").range(20.0, 500.0);
     d.field("path_timeout_s", path_timeout_s, "hold when the newest path is older than this [s]")
         .range(0.05, 60.0);
-    d.field("pose_timeout_s", pose_timeout_s, "hold when uav_pose or ugv_odometry is older than this [s]")
+    d.field("pose_timeout_s", pose_timeout_s, "hold when uav_pose is older than this [s]")
         .range(0.01, 10.0);
     d.field("max_stamp_gap_s", max_stamp_gap_s,
-            "largest gap between a path's stamp and the UGV odometry used to place it [s]")
+            "largest gap between a path's or uav_pose's stamp and the UGV odometry placing it [s]")
         .range(0.001, 5.0);
+    d.field("uav_pose_reference", uav_pose_reference,
+            "odom: uav_pose is the UAV in frames.odom; ugv_base: the UAV relative to the UGV's "
+            "base_link (the gimbal tracker), composed with ugv_odometry")
+        .one_of({"odom", "ugv_base"});
     d.field("min_gap_m", min_gap_m, "waypoints closer than this to the commanded position are skipped [m]")
         .range(0.0, 10.0);
     d.field("mount.x_m", mount.x_m, "UGV LiDAR origin in the UGV's base_link [m]").range(-10.0, 10.0);
@@ -82,16 +89,11 @@ struct UavFollowerParams {
         .range(0.05, 60.0);
     d.field("trajectory_step_s", trajectory_step_s, "sample spacing of the published trajectory [s]")
         .range(0.01, 10.0);
-    d.field("frames.odom", odom_frame, "the UGV's odometry frame, also that of uav_pose").non_empty();
+    d.field("frames.odom", odom_frame, "the UGV's odometry frame, where the trajectories are")
+        .non_empty();
     d.field("frames.lidar", lidar_frame, "frame of the paths (also accepted: frames.odom)").non_empty();
-    d.field("odom_from_pose.x_m", odom_from_pose.x_m,
-            "uav_pose's frame in odom (identity when uav_pose is in odom; in simulation, world "
-            "in odom: minus the UGV's start pose) [m]")
-        .range(-1e6, 1e6);
-    d.field("odom_from_pose.y_m", odom_from_pose.y_m, "as x_m [m]").range(-1e6, 1e6);
-    d.field("odom_from_pose.z_m", odom_from_pose.z_m, "as x_m [m]").range(-1e6, 1e6);
-    d.field("odom_from_pose.yaw_rad", odom_from_pose.yaw_rad, "as x_m [rad]").range(-3.1416, 3.1416);
-    d.field("frames.setpoint", setpoint_frame, "header.frame_id of the setpoints (a world ENU frame)")
+    d.field("frames.uav_body", uav_body_frame,
+            "header.frame_id of the setpoints: the UAV's body frame (FLU velocity)")
         .non_empty();
   }
   std::string validate() const { return ""; }
@@ -105,13 +107,14 @@ class UavTrajectoryFollower : public core::Component {
   explicit UavTrajectoryFollower(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<UavFollowerParams>()),
-        odom_from_pose_(params_.odom_from_pose.transform()) {
+        relative_to_ugv_(params_.uav_pose_reference == "ugv_base") {
     setpoint_out_ = declare_output<msg::VelocitySetpoint>("setpoint");
     trajectory_out_ = declare_output<msg::Path>("trajectory", kPathQoS);
     declare_input<msg::Odometry>(
         "ugv_odometry", [this](const core::MessagePtr<msg::Odometry>& m) { on_ugv_odometry(m); },
         kSecondaryQoS);
-    declare_input<msg::Odometry>("uav_pose", [this](const core::MessagePtr<msg::Odometry>& m) { on_pose(m); });
+    declare_input<msg::Odometry>("uav_pose",
+                                 [this](const core::MessagePtr<msg::Odometry>& m) { uav_poses_.add(m); });
     declare_input<msg::Path>("path", [this](const core::MessagePtr<msg::Path>& m) { on_path(*m); }, kPathQoS);
     declare_timer("control", 1.0 / params_.rate_hz, [this] { control(); });
     declare_timer("publish_trajectory", params_.trajectory_period_s, [this] { publish_trajectory(); });
@@ -124,27 +127,46 @@ class UavTrajectoryFollower : public core::Component {
     ugv_odometry_.add(odometry);
   }
 
-  void on_pose(const core::MessagePtr<msg::Odometry>& pose) {
-    if (!pose_ || core::stamp_of(*pose) >= core::stamp_of(*pose_)) pose_ = pose;
-  }
+  struct Measurement {
+    core::MessagePtr<msg::Odometry> pose;  ///< the newest uav_pose stamped before now
+    std::optional<UavState> state;         ///< the UAV in odom, from it
+    std::string problem;                   ///< why there is a pose but no state
+  };
 
-  // The UAV in odom (where the trajectories are), from uav_pose.
-  UavState measured_state() const {
-    const Eigen::Isometry3d pose = odom_from_pose_ * isometry_of(pose_->pose());
-    const auto& v = pose_->twist().linear();  // in the body frame (child_frame_id)
-    return {pose.translation(), pose.linear() * Eigen::Vector3d(v.x(), v.y(), v.z()),
-            yaw_of(pose_->pose().orientation()) + params_.odom_from_pose.yaw_rad};
+  // The UAV in odom (where the trajectories are), from the newest uav_pose
+  // stamped before now (the same on every lock-step run).
+  Measurement measure() const {
+    Measurement m;
+    const core::TimeNs now = clock().now();
+    m.pose = uav_poses_.latest_before(now);
+    if (!m.pose) return m;
+    Eigen::Isometry3d odom_from_reference = Eigen::Isometry3d::Identity();
+    if (relative_to_ugv_) {
+      const core::TimeNs stamp = core::stamp_of(*m.pose);
+      const auto odometry = nearest_before(ugv_odometry_, stamp, now);
+      if (!odometry ||
+          std::abs(core::ns_to_seconds(stamp - core::stamp_of(*odometry))) > params_.max_stamp_gap_s) {
+        m.problem = "no UGV odometry within max_stamp_gap_s of uav_pose's stamp";
+        return m;
+      }
+      odom_from_reference = isometry_of(odometry->pose());
+    }
+    const auto& v = m.pose->twist().linear();  // in the UAV's body frame (child_frame_id)
+    m.state = uav_state_in_odom(odom_from_reference, isometry_of(m.pose->pose()),
+                                Eigen::Vector3d(v.x(), v.y(), v.z()));
+    return m;
   }
 
   // The state a new plan starts from: the commanded one while tracking,
-  // otherwise the UAV's own, at rest in acceleration.
-  trajectory::TrajectoryState commanded_state() const {
+  // otherwise the UAV's own, at rest in acceleration; none without either.
+  std::optional<trajectory::TrajectoryState> commanded_state() const {
     if (trajectory_ && !holding_) return trajectory_->sample(age_s(trajectory_start_));
-    const UavState measured = measured_state();
+    const std::optional<UavState> measured = measure().state;
+    if (!measured) return std::nullopt;
     trajectory::TrajectoryState state;
-    state.position = measured.position;
-    state.velocity = measured.velocity;
-    state.yaw_rad = measured.yaw_rad;
+    state.position = measured->position;
+    state.velocity = measured->velocity;
+    state.yaw_rad = measured->yaw_rad;
     return state;
   }
 
@@ -167,16 +189,16 @@ class UavTrajectoryFollower : public core::Component {
                  params_.odom_frame + "'";
       return trajectory_.reset();
     }
-    if (!pose_) return;
-    const trajectory::TrajectoryState start = commanded_state();
+    const std::optional<trajectory::TrajectoryState> start = commanded_state();
+    if (!start) return;
     const std::vector<Eigen::Vector3d> ahead =
-        trajectory::path_ahead(positions_in(path, odom_from_path), start.position, params_.min_gap_m);
+        trajectory::path_ahead(positions_in(path, odom_from_path), start->position, params_.min_gap_m);
     if (ahead.empty()) return trajectory_.reset();
     trajectory::BSplineOptions options;
     options.limits = {params_.max_speed_mps, params_.max_accel_mps2};
     options.k_curv = params_.k_curv;
     options.p_curv = params_.p_curv;
-    auto spline = std::make_unique<trajectory::BSplineTrajectory>(start, ahead, options);
+    auto spline = std::make_unique<trajectory::BSplineTrajectory>(*start, ahead, options);
     if (!spline->within_limits()) log().warn("B-spline time scaling did not reach the limits");
     trajectory_ = std::move(spline);
     trajectory_start_ = clock().now();
@@ -187,13 +209,16 @@ class UavTrajectoryFollower : public core::Component {
     FollowerInputs inputs;
     if (last_path_) inputs.path_age_s = age_s(*last_path_);
     inputs.path_problem = problem_;
-    // The UAV's pose drives the loop; the UGV odometry only places paths, and
-    // a stale one shows up as a path problem on the next path.
-    if (pose_) inputs.state_age_s = age_s(core::stamp_of(*pose_));
+    // The UAV's pose drives the loop; the UGV odometry places paths (a stale
+    // one shows up as a path problem on the next path) and, relative to the
+    // UGV, the pose.
+    const Measurement measured = measure();
+    if (measured.pose) inputs.state_age_s = age_s(core::stamp_of(*measured.pose));
+    inputs.state_problem = measured.problem;
     inputs.have_trajectory = trajectory_ != nullptr;
     const std::string reason = hold_reason(inputs, {params_.path_timeout_s, params_.pose_timeout_s});
     msg::VelocitySetpoint setpoint;
-    setpoint.header().frame_id(params_.setpoint_frame);
+    setpoint.header().frame_id(params_.uav_body_frame);
     setpoint.header().stamp(core::to_msg_time(clock().now()));
     log_hold_change(log(), hold_note_, reason);
     hold_note_ = reason;
@@ -204,9 +229,10 @@ class UavTrajectoryFollower : public core::Component {
       return setpoint_out_.publish(std::move(setpoint));
     }
     const UavCommand command =
-        uav_command(trajectory_->sample(age_s(trajectory_start_)), measured_state(), params_.controller);
-    // Back from odom into uav_pose's frame, which the setpoint frame names.
-    const Eigen::Vector3d linear = odom_from_pose_.linear().transpose() * command.linear;
+        uav_command(trajectory_->sample(age_s(trajectory_start_)), *measured.state, params_.controller);
+    // From odom into the UAV's body: right in the world however far odom has
+    // drifted from it, since the UAV turns it by its own yaw.
+    const Eigen::Vector3d linear = odom_to_body_velocity(command.linear, measured.state->yaw_rad);
     setpoint.linear().x(linear.x());
     setpoint.linear().y(linear.y());
     setpoint.linear().z(linear.z());
@@ -221,11 +247,11 @@ class UavTrajectoryFollower : public core::Component {
   }
 
   UavFollowerParams params_;
-  Eigen::Isometry3d odom_from_pose_;
+  bool relative_to_ugv_;  ///< uav_pose_reference ugv_base
   core::Output<msg::VelocitySetpoint> setpoint_out_;
   core::Output<msg::Path> trajectory_out_;
   core::StampedHistory<msg::Odometry> ugv_odometry_{256};
-  core::MessagePtr<msg::Odometry> pose_;
+  core::StampedHistory<msg::Odometry> uav_poses_;
   std::optional<core::TimeNs> last_path_;
   std::string problem_;
   std::unique_ptr<trajectory::Trajectory> trajectory_;
@@ -237,4 +263,5 @@ class UavTrajectoryFollower : public core::Component {
 }  // namespace flisp::control
 
 FLISP_REGISTER_COMPONENT("uav/trajectory_follower", flisp::control::UavTrajectoryFollower,
-                         "UAV B-spline trajectory (eq. 40 time scaling) from paths, feed-forward PD to setpoints")
+                         "UAV B-spline trajectory (eq. 40 time scaling) from paths, feed-forward PD to "
+                         "body-frame setpoints")
