@@ -381,7 +381,7 @@ ComponentSpec read_component(const Reader& reader, const Entry& entry, UniqueNam
 
 ProcessSpec read_process(const Reader& reader, const Entry& entry,
                          const std::vector<HostSpec>& hosts, UniqueNames& component_names) {
-  reader.expect_keys(entry, {"name", "host", "components"});
+  reader.expect_keys(entry, {"name", "host", "ends_launch", "components"});
   ProcessSpec process;
   process.where = entry.where;
   process.name = reader.name_of(reader.need(entry, "name"), true);
@@ -401,6 +401,9 @@ ProcessSpec read_process(const Reader& reader, const Entry& entry,
     fail(entry.where, entry.path,
          "missing required key 'host' (the deployment has " + std::to_string(hosts.size()) +
              " hosts: " + join(host_names) + ")");
+  }
+  if (const auto ends_launch = reader.find(entry, "ends_launch")) {
+    process.ends_launch = reader.boolean(*ends_launch);
   }
   const Entry components = reader.need(entry, "components");
   for (const Entry& element : reader.elements(components)) {

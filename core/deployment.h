@@ -43,6 +43,9 @@ struct ComponentSpec {
 struct ProcessSpec {
   std::string name;                     ///< unique in the deployment
   std::string host;                     ///< name of the host it runs on
+  /// When this process finishes (a component's request_shutdown), flisp launch
+  /// stops the others: a mission whose monitor ends it.
+  bool ends_launch = false;
   std::vector<ComponentSpec> components;
   SourceLocation where;
 };

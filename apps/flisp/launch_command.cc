@@ -237,7 +237,7 @@ int launch_command(const Args& args) {
     std::vector<std::string> argv{program, "run", options.file, "--process", process.name};
     // Every process reads the file with the same argument values.
     argv.insert(argv.end(), options.argument_options.begin(), options.argument_options.end());
-    children.push_back({process.name, argv, "/proc/self/exe"});
+    children.push_back({process.name, argv, "/proc/self/exe", process.ends_launch});
     names.push_back(process.name);
   }
   const std::string where = options.host ? "host '" + *options.host + "'" : "all hosts";

@@ -462,7 +462,7 @@ class Supervision {
       if (!other.finished) unfinished.push_back(other.spec->name);
     }
     const std::string finished = "process '" + child.spec->name + "' finished: " + reason;
-    if (!unfinished.empty() && !options_.stop_all_when_one_finishes) {
+    if (!unfinished.empty() && !options_.stop_all_when_one_finishes && !child.spec->ends_run) {
       std::string names;
       for (const std::string& name : unfinished) names += (names.empty() ? "" : ", ") + name;
       say(finished + "; still supervising " + names);

@@ -69,6 +69,9 @@ struct ChildSpec {
   /// If not empty, the file executed instead of command[0] (which stays argv[0]),
   /// e.g. "/proc/self/exe".
   std::string executable;
+  /// When this child finishes, stop the others and end run() (as
+  /// stop_all_when_one_finishes, for this child only).
+  bool ends_run = false;
 };
 
 struct SupervisorOptions {

@@ -45,6 +45,7 @@ processes:
           cloud: {reliability: best_effort, durability: transient_local, depth: 4, when_busy: queue}
   - name: consumer-1
     host: uav
+    ends_launch: true
     components:
       - name: counter
         type: demo/cloud_counter
@@ -115,6 +116,8 @@ TEST_CASE("deployment: every key of the schema is read", "[deployment]") {
   CHECK(*qos.when_busy == WhenBusy::kQueue);
   CHECK(qos.where.line == 28);
   CHECK(d.find_process("consumer-1")->components[0].name == "counter");
+  CHECK(d.find_process("consumer-1")->ends_launch);
+  CHECK_FALSE(producer->ends_launch);
   CHECK(d.external_topics == std::vector<std::string>{"sensors/imu"});
 }
 
@@ -130,6 +133,7 @@ TEST_CASE("deployment: defaults", "[deployment]") {
   CHECK(d.hosts[0].name == "localhost");
   CHECK(d.hosts[0].address == "127.0.0.1");
   CHECK(d.processes[0].host == "localhost");
+  CHECK_FALSE(d.processes[0].ends_launch);
   CHECK(d.processes[0].components[0].parameters.keys().empty());
   CHECK(d.external_topics.empty());
 }

@@ -150,4 +150,25 @@ TEST_CASE("with stop_all_when_one_finishes the first finish stops the others") {
         std::string::npos);
 }
 
+TEST_CASE("a child marked ends_run stops the others when it finishes; others do not") {
+  Output output;
+  ChildSpec monitor = shell("monitor", "sleep 0.3; exit 0");
+  monitor.ends_run = true;
+  const std::string mark = test::make_temp_dir("supervisor_ends_run") + "/helper_done";
+  ProcessSupervisor supervisor({shell("helper", "touch " + mark + "; exit 0"),
+                                shell("sleeper", "exec sleep 1000"), monitor},
+                               finishing_options(output));
+  const SupervisorResult result = run_to_end(supervisor);
+  const std::string text = output.text();
+  INFO(text);
+  CHECK(result.status == Status::kFinished);
+  CHECK(result.finish_status == 0);
+  CHECK(text.find("[launch] process 'helper' finished: exited with status 0; still supervising") !=
+        std::string::npos);
+  CHECK(text.find("[launch] process 'monitor' finished: exited with status 0; stopping the "
+                  "others") != std::string::npos);
+  CHECK(text.find("[launch] process 'sleeper' stopped: was killed by signal 15 (SIGTERM)") !=
+        std::string::npos);
+}
+
 }  // namespace flisp::core::supervisor
