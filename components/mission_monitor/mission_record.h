@@ -60,6 +60,9 @@ class MissionRecord {
   /// The UGV's station along the tunnel.
   void progress(double station_m);
   void ugv_pose(double t_s, const Eigen::Vector3d& position, double speed_mps);
+  /// The UGV's tilt: the angle between its up axis and the vertical [rad]
+  /// (eq. 18's theta_max bounds it on the curved floor).
+  void ugv_tilt(double tilt_rad) { ugv_tilt_.add(tilt_rad); }
   void uav_pose(double t_s, const Eigen::Vector3d& position);
   void planner_status(Vehicle vehicle, CycleState state, double latency_s,
                       const std::string& reason);
@@ -82,6 +85,7 @@ class MissionRecord {
   const CollisionLog& collisions() const { return collisions_; }
   const CpuShares& cpu() const { return cpu_; }
   const CruiseSpeed& cruise() const { return cruise_; }
+  const RunningStats& ugv_tilt() const { return ugv_tilt_; }
   /// UAV-UGV distance at each UAV pose (once the UGV's is known) [m].
   const RunningStats& separation() const { return separation_; }
   double current_separation_m() const { return current_separation_m_; }
@@ -109,6 +113,7 @@ class MissionRecord {
   CollisionLog collisions_;
   CpuShares cpu_;
   CruiseSpeed cruise_;
+  RunningStats ugv_tilt_;
   RunningStats separation_;
   bool has_ugv_pose_ = false;
   Eigen::Vector3d ugv_position_ = Eigen::Vector3d::Zero();

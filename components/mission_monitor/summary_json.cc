@@ -212,6 +212,10 @@ Json summary_json(const MissionRecord& record, const MissionFacts& facts) {
                .set("settle_s", Json::number(record.cruise().settle_s()))
                .set("rule", Json::text("ground-truth speed once the UGV follower has commanded "
                                        "motion (no hold) for settle_s")))
+      .set("ugv_tilt_rad",
+           moments(record.ugv_tilt())
+               .set("rule", Json::text("angle between the UGV's up axis and the vertical, "
+                                       "ground truth")))
       .set("cpu", cpu_json(record.cpu()));
 }
 

@@ -115,6 +115,7 @@ std::string summary_text(const MissionRecord& record, const MissionFacts& facts)
                       " at " + fixed(event.t_s, 2) + " s";
   }
   text += line("collisions", collision_text);
+  text += line("tilt", "UGV at most " + fixed(record.ugv_tilt().max(), 3) + " rad from level");
   text += line("cruise", "UGV speed mean " + fixed(cruise.mean(), 3) + ", std " +
                              fixed(cruise.std(), 3) + ", min " + fixed(cruise.min(), 3) +
                              ", max " + fixed(cruise.max(), 3) + " m/s (" +

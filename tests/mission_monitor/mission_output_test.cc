@@ -37,6 +37,7 @@ MissionRecord driven_record() {
     const double x = 10.0 + t;
     record.progress(x);
     record.ugv_pose(t, {x, 0.0, 0.0}, 1.0);
+    record.ugv_tilt(i == 100 ? 0.25 : 0.05);
     record.uav_pose(t, {x, 0.0, 3.0});
     if (i % 10 == 0) {
       record.planner_status(Vehicle::kUgv, CycleState::kOk, 0.040, "");
@@ -112,7 +113,7 @@ TEST_CASE("the summary: JSON fields and the text lines") {
         "\"kept_up\": true", "\"success_rate\": 1,", "\"median\": 0.04,", "\"driven_tracks\"",
         "\"planned_paths\"", "\"clearance\"", "\"communication\"", "\"outside_s\": 0,",
         "\"separation_m\"", "\"holds\"", "\"collisions\"", "\"ugv_cruise_speed_mps\"",
-        "\"cpu\"", "\"name\": \"mission/lidar\""}) {
+        "\"cpu\"", "\"name\": \"mission/lidar\"", "\"ugv_tilt_rad\"", "\"max\": 0.25,"}) {
     CHECK_THAT(json, Contains(field));
   }
   const std::string text = summary_text(record, facts());
@@ -121,6 +122,7 @@ TEST_CASE("the summary: JSON fields and the text lines") {
   CHECK_THAT(text, Contains("20.0 of 105.0 m"));
   CHECK_THAT(text, Contains("21 cycles, 100.0 % OK or DEGRADED; latency median 40 ms"));
   CHECK_THAT(text, Contains("1; uav wall at 12.00 s"));
+  CHECK_THAT(text, Contains("UGV at most 0.250 rad from level"));
 }
 
 TEST_CASE("the communication sphere: time outside it and separation, from the UAV's samples") {

@@ -80,7 +80,9 @@ class MissionMonitor : public core::Component {
     declare_input<msg::Odometry>(
         "ugv_truth",
         [this](const core::MessagePtr<msg::Odometry>& m) {
-          if (!ended_) record_.ugv_pose(seconds_of(m->header()), position_of(*m), speed_of(*m));
+          if (ended_) return;
+          record_.ugv_pose(seconds_of(m->header()), position_of(*m), speed_of(*m));
+          record_.ugv_tilt(tilt_of(*m));
         },
         queue(200));
     declare_input<msg::Odometry>(

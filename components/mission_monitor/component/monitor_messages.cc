@@ -1,5 +1,10 @@
 #include "components/mission_monitor/component/monitor_messages.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Geometry>
+
 #include "core/clock.h"
 
 namespace flisp::mission {
@@ -34,6 +39,13 @@ Eigen::Vector3d position_of(const msg::Odometry& odometry) {
 double speed_of(const msg::Odometry& odometry) {
   const msg::Vector3& v = odometry.twist().linear();
   return Eigen::Vector3d(v.x(), v.y(), v.z()).norm();
+}
+
+double tilt_of(const msg::Odometry& odometry) {
+  const msg::Quaternion& q = odometry.pose().orientation();
+  const Eigen::Quaterniond body(q.w(), q.x(), q.y(), q.z());
+  const double up_z = (body.normalized() * Eigen::Vector3d::UnitZ()).z();
+  return std::acos(std::clamp(up_z, -1.0, 1.0));
 }
 
 std::vector<Eigen::Vector3d> points_of(const msg::Path& path) {

@@ -18,6 +18,8 @@ CycleState cycle_state_of(msg::PlannerState state);
 Eigen::Vector3d position_of(const msg::Odometry& odometry);
 /// Norm of the twist's linear velocity [m/s].
 double speed_of(const msg::Odometry& odometry);
+/// Angle between the body's up axis and the frame's vertical [rad].
+double tilt_of(const msg::Odometry& odometry);
 /// The path's positions in its own frame.
 std::vector<Eigen::Vector3d> points_of(const msg::Path& path);
 
