@@ -26,6 +26,17 @@ find_package(Catch2 2 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(Threads REQUIRED)
+# OMPL (the baseline Informed RRT*, components/baseline_planners) ships variables,
+# not a target: wrap them, without its /usr/include entries (system headers must
+# not become -isystem paths).
+find_package(ompl REQUIRED)
+if(NOT TARGET ompl::ompl)
+  add_library(ompl::ompl INTERFACE IMPORTED)
+  set(ompl_own_include_dirs ${OMPL_INCLUDE_DIRS})
+  list(REMOVE_ITEM ompl_own_include_dirs /usr/include)
+  target_include_directories(ompl::ompl SYSTEM INTERFACE ${ompl_own_include_dirs})
+  target_link_libraries(ompl::ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
 
 # Warnings apply to our own targets only (generated code is built without them).
 set(FLISP_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)

@@ -12,7 +12,7 @@ PACKAGES=(
   g++ cmake make ccache pkg-config git ca-certificates
   fastddsgen libfastrtps-dev libfastcdr-dev fastdds-tools
   libeigen3-dev libpcl-dev libopencv-dev libprotobuf-dev protobuf-compiler
-  catch2 libyaml-cpp-dev libembree-dev
+  catch2 libyaml-cpp-dev libembree-dev libompl-dev
   cyclonedds-dev cyclonedds-tools
   iproute2 procps
 )
