@@ -23,6 +23,7 @@ add_subdirectory(uav_planner)
 add_subdirectory(pcd_io)
 add_subdirectory(path_metrics)
 add_subdirectory(mission_monitor)
+add_subdirectory(mission)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
 
