@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <utility>
 
 #include <Eigen/Eigenvalues>
+
+#include "components/ugv_planner/circle_fit.h"
 
 namespace flisp::ugv {
 
@@ -118,35 +121,56 @@ class CropGrid {
   std::vector<std::pair<std::int64_t, std::uint32_t>> entries_;
 };
 
-// Algebraic (Kasa) circle fit to 2D points: min sum (u^2 + v^2 + D u + E v + F)^2.
-struct Circle {
-  bool ok = false;
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius = 0.0;
-};
-Circle fit_circle(const std::vector<Eigen::Vector2d>& points) {
-  Circle circle;
-  if (points.size() < 3) return circle;
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : points) mean += p;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  for (const auto& p : points) {
-    const Eigen::Vector2d d = p - mean;
-    const Eigen::Vector3d row(d.x(), d.y(), 1.0);
-    normal.noalias() += row * row.transpose();
-    rhs -= row * d.squaredNorm();
+// Normals agree on a wall direction when their horizontal parts are within this
+// angle of each other (either sign: a normal is flipped to +y, the direction is
+// not). The walls beside the LiDAR turn by less over the crop in any bend the
+// worlds allow (2 m along a 60 m radius: 2 deg), a gate face's normal (along the
+// tunnel) lies 90 deg off them.
+const double kNormalAgreementCos = std::cos(30.0 * M_PI / 180.0);
+
+Eigen::Vector2d horizontal_direction(const Eigen::Vector3d& n) {
+  const Eigen::Vector2d h(n.x(), n.y());
+  const double length = h.norm();
+  return length > 1e-9 ? Eigen::Vector2d(h / length) : Eigen::Vector2d::Zero();
+}
+
+// Keeps the normals that agree with the wall direction most normals share and
+// returns how many that is. The candidates are the `candidates` lowest-curvature
+// normals (the ones eq. (1) sums), the support is counted over all: a plane across
+// the tunnel (a gate face) gives low-curvature normals too, and added to the walls'
+// they would turn the yaw. Kept normals are signed to point along the chosen one,
+// so that walls seen at any yaw add up.
+std::size_t keep_agreeing_normals(std::vector<SurfaceNormal>& normals, std::size_t candidates) {
+  const std::size_t count = std::min(candidates, normals.size());
+  std::nth_element(
+      normals.begin(), normals.begin() + static_cast<std::ptrdiff_t>(count - 1), normals.end(),
+      [](const SurfaceNormal& a, const SurfaceNormal& b) { return a.curvature < b.curvature; });
+  std::vector<Eigen::Vector2d> directions;
+  directions.reserve(normals.size());
+  for (const SurfaceNormal& n : normals) directions.push_back(horizontal_direction(n.normal_level));
+  std::size_t best = 0;
+  std::size_t best_support = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    std::size_t support = 0;
+    for (const Eigen::Vector2d& d : directions) {
+      support += std::abs(d.dot(directions[c])) >= kNormalAgreementCos ? 1 : 0;
+    }
+    if (support > best_support) {
+      best = c;
+      best_support = support;
+    }
   }
-  const Eigen::Vector3d s = normal.ldlt().solve(rhs);
-  if (!s.allFinite()) return circle;
-  const Eigen::Vector2d centre(-0.5 * s(0), -0.5 * s(1));
-  const double radius_sq = centre.squaredNorm() - s(2);
-  if (!(radius_sq > 0.0)) return circle;
-  circle.ok = true;
-  circle.centre = centre + mean;
-  circle.radius = std::sqrt(radius_sq);
-  return circle;
+  const Eigen::Vector2d reference = directions[best];
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    const double agreement = directions[i].dot(reference);
+    if (std::abs(agreement) < kNormalAgreementCos) continue;
+    SurfaceNormal n = normals[i];
+    if (agreement < 0.0) n.normal_level = -n.normal_level;
+    normals[kept++] = n;
+  }
+  normals.resize(kept);
+  return kept;
 }
 
 }  // namespace
@@ -203,9 +227,9 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
   const std::vector<std::size_t> picks =
       even_picks(crop.points_level.size(), params.wall_normal_samples);
   normals.reserve(picks.size());
-  auto keep = [&normals](Eigen::Vector3d normal_level, double curvature) {
+  auto keep = [&normals](Eigen::Vector3d normal_level, double curvature, std::size_t pick) {
     if (normal_level.y() < 0.0) normal_level = -normal_level;  // towards +y, both walls alike
-    normals.push_back({normal_level, curvature});
+    normals.push_back({normal_level, curvature, pick});
   };
 
   if (cloud.is_grid() && crop.grid_index.size() == crop.points_level.size()) {
@@ -238,7 +262,7 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
       }
       Eigen::Vector3d normal;
       double curvature = 0.0;
-      if (acc.normal(&normal, &curvature)) keep(level_from_lidar * normal, curvature);
+      if (acc.normal(&normal, &curvature)) keep(level_from_lidar * normal, curvature, pick);
     }
     return normals;
   }
@@ -260,7 +284,7 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
     for (const auto& entry : near) acc.add(crop.points_level[entry.second].cast<double>());
     Eigen::Vector3d normal;
     double curvature = 0.0;
-    if (acc.normal(&normal, &curvature)) keep(normal, curvature);
+    if (acc.normal(&normal, &curvature)) keep(normal, curvature, pick);
   }
   return normals;
 }
@@ -280,6 +304,15 @@ WallYaw yaw_from_wall_normals(std::vector<SurfaceNormal> normals, const Attitude
   if (normals.size() < params.wall_min_normals) {
     std::ostringstream out;
     out << "only " << normals.size() << " wall normals beside the LiDAR (need "
+        << params.wall_min_normals << "); yaw taken as 0";
+    yaw.reason = out.str();
+    return yaw;
+  }
+  const std::size_t agreeing = keep_agreeing_normals(normals, params.wall_normals_used);
+  if (agreeing < params.wall_min_normals) {
+    std::ostringstream out;
+    out << "only " << agreeing << " of " << yaw.normals_estimated
+        << " wall normals beside the LiDAR agree on one wall direction (need "
         << params.wall_min_normals << "); yaw taken as 0";
     yaw.reason = out.str();
     return yaw;
@@ -315,6 +348,106 @@ Eigen::Quaterniond fuse_yaw(const Eigen::Quaterniond& level_from_lidar, double y
   return (turn * level_from_lidar).normalized();  // Eq. (2)
 }
 
+namespace {
+
+// "" when `circle` can be the tunnel's cross-section seen from inside it, else why not.
+std::string cross_section_problem(const Circle& circle, double rms_m,
+                                  const AttitudeParams& params) {
+  std::ostringstream out;
+  if (2.0 * circle.radius < params.tunnel_diameter_min_m ||
+      2.0 * circle.radius > params.tunnel_diameter_max_m) {
+    out << "the walls beside the LiDAR fit a circle of diameter " << 2.0 * circle.radius
+        << " m, outside [" << params.tunnel_diameter_min_m << ", " << params.tunnel_diameter_max_m
+        << "] m: not a tunnel (open space?) or not in metres";
+  } else if (rms_m > params.cross_section_max_rms_m) {
+    out << "the walls beside the LiDAR are " << rms_m << " m RMS off a circle (limit "
+        << params.cross_section_max_rms_m << " m): not a circular tunnel";
+  } else if (circle.centre.norm() >= circle.radius) {
+    out << "the circle fitted to the walls (centre y " << circle.centre.x() << " m, z "
+        << circle.centre.y() << " m, radius " << circle.radius
+        << " m) does not contain the LiDAR: not inside a tunnel";
+  }
+  return out.str();
+}
+
+// The plain fit: the algebraic circle, refitted once without the points farther
+// than max(3 RMS, kCrossSectionInlierFloorM) from it. Fills `section` but for valid.
+void plain_cross_section(const std::vector<Eigen::Vector2d>& points, TunnelCrossSection& section) {
+  Circle circle = fit_circle(points);
+  if (!circle.ok) return;
+  const double first_rms = radial_rms_m(points, circle);
+  const double inlier_limit = std::max(3.0 * first_rms, kCrossSectionInlierFloorM);
+  std::vector<std::uint8_t> inlier(points.size(), 0);
+  std::size_t inliers = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    inlier[i] = std::abs((points[i] - circle.centre).norm() - circle.radius) <= inlier_limit;
+    inliers += inlier[i];
+  }
+  if (inliers >= kMinCrossSectionPoints) {
+    const Circle refit = fit_circle(points, inlier);
+    if (refit.ok) circle = refit;
+  }
+  section.points = inliers;
+  section.rms_m = inliers == 0 ? first_rms : radial_rms_m(points, circle, inlier);
+  section.centre_y_m = circle.centre.x();
+  section.centre_z_m = circle.centre.y();
+  section.radius_m = circle.radius;
+}
+
+// The robust fallback (fit_circle_consensus): the circle most crop points lie on,
+// within cross_section_inlier_tolerance_m: of the configured diameter (refitted
+// within diameter_mismatch_fraction of it), or of any diameter accepted. "" when it is the tunnel's:
+// enough of the crop on it (cross_section_min_inlier_fraction), on both sides of
+// the axis, and the checks of the plain fit passed.
+std::string robust_cross_section(const std::vector<Eigen::Vector2d>& points,
+                                 const AttitudeParams& params, TunnelCrossSection& section) {
+  ConsensusCircleParams consensus;
+  consensus.inlier_tolerance_m = params.cross_section_inlier_tolerance_m;
+  consensus.samples = params.cross_section_consensus_samples;
+  consensus.fixed_radius_m = 0.5 * params.tunnel_diameter_m;  // 0: estimated
+  consensus.min_radius_m = 0.5 * params.tunnel_diameter_min_m;
+  consensus.max_radius_m = 0.5 * params.tunnel_diameter_max_m;
+  const ConsensusCircle fit = fit_circle_consensus(points, consensus);
+  std::ostringstream out;
+  if (!fit.circle.ok) {
+    out << "no circle around the LiDAR passes through them";
+    return out.str();
+  }
+  if (params.tunnel_diameter_m > 0.0 &&
+      std::abs(2.0 * fit.circle.radius - params.tunnel_diameter_m) >
+          params.diameter_mismatch_fraction * params.tunnel_diameter_m) {
+    out << "the circle most of them lie on has a diameter of " << 2.0 * fit.circle.radius
+        << " m, the configured tunnel_diameter_m is " << params.tunnel_diameter_m << " m";
+    return out.str();
+  }
+  const std::size_t left = fit.inliers_high;
+  const std::size_t right = fit.inliers_low;
+  const double fraction = static_cast<double>(fit.inliers) / static_cast<double>(points.size());
+  if (fraction < params.cross_section_min_inlier_fraction ||
+      fit.inliers < kMinCrossSectionPoints) {
+    out << "at most " << fit.inliers << " of " << points.size() << " lie on one circle (need "
+        << params.cross_section_min_inlier_fraction * 100.0 << " %)";
+    return out.str();
+  }
+  if (std::min(left, right) < kMinCrossSectionPoints / 2) {
+    out << "the circle most of them lie on has " << left << " on its left and " << right
+        << " on its right: one wall only";
+    return out.str();
+  }
+  const std::string problem = cross_section_problem(fit.circle, fit.rms_m, params);
+  if (!problem.empty()) return problem;
+  section.points = fit.inliers;
+  section.rms_m = fit.rms_m;
+  section.centre_y_m = fit.circle.centre.x();
+  section.centre_z_m = fit.circle.centre.y();
+  section.radius_m = fit.circle.radius;
+  section.robust = true;
+  section.crop_inliers = fit.inlier;
+  return "";
+}
+
+}  // namespace
+
 TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad,
                                             const AttitudeParams& params) {
   TunnelCrossSection section;
@@ -326,63 +459,34 @@ TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad
     const Eigen::Vector3d aligned = turn * p.cast<double>();
     points.emplace_back(aligned.y(), aligned.z());
   }
-  auto fail = [&section](const std::string& reason) {
-    section.reason = reason;
-    return section;
-  };
+  section.crop_points = points.size();
   if (points.size() < kMinCrossSectionPoints) {
-    return fail("only " + std::to_string(points.size()) +
-                " wall points beside the LiDAR; no tunnel walls in view");
+    section.reason = "only " + std::to_string(points.size()) +
+                     " wall points beside the LiDAR; no tunnel walls in view";
+    return section;
   }
-  Circle circle = fit_circle(points);
-  if (!circle.ok) return fail("the wall points beside the LiDAR do not fit a circle");
-  double sum_sq = 0.0;
-  for (const auto& p : points) {
-    const double e = (p - circle.centre).norm() - circle.radius;
-    sum_sq += e * e;
+  plain_cross_section(points, section);
+  std::string problem =
+      section.radius_m > 0.0
+          ? cross_section_problem(Circle{true, {section.centre_y_m, section.centre_z_m},
+                                         section.radius_m},
+                                  section.rms_m, params)
+          : std::string("the wall points beside the LiDAR do not fit a circle");
+  if (problem.empty()) {
+    section.valid = true;
+    return section;
   }
-  const double first_rms = std::sqrt(sum_sq / static_cast<double>(points.size()));
-  const double inlier_limit = std::max(3.0 * first_rms, kCrossSectionInlierFloorM);
-  std::vector<Eigen::Vector2d> inliers;
-  inliers.reserve(points.size());
-  for (const auto& p : points) {
-    if (std::abs((p - circle.centre).norm() - circle.radius) <= inlier_limit) inliers.push_back(p);
+  // Not every crop point is wall: a gate face across the tunnel, a person or the
+  // UAV beside the vehicle. Only then the consensus fit (it costs a few times the
+  // plain one).
+  TunnelCrossSection robust = section;
+  const std::string robust_problem = robust_cross_section(points, params, robust);
+  if (robust_problem.empty()) {
+    robust.valid = true;
+    return robust;
   }
-  if (inliers.size() >= kMinCrossSectionPoints) {
-    const Circle refit = fit_circle(inliers);
-    if (refit.ok) circle = refit;
-  }
-  sum_sq = 0.0;
-  for (const auto& p : inliers) {
-    const double e = (p - circle.centre).norm() - circle.radius;
-    sum_sq += e * e;
-  }
-  section.points = inliers.size();
-  section.rms_m =
-      inliers.empty() ? first_rms : std::sqrt(sum_sq / static_cast<double>(inliers.size()));
-  section.centre_y_m = circle.centre.x();
-  section.centre_z_m = circle.centre.y();
-  section.radius_m = circle.radius;
-  std::ostringstream out;
-  if (2.0 * circle.radius < params.tunnel_diameter_min_m ||
-      2.0 * circle.radius > params.tunnel_diameter_max_m) {
-    out << "the walls beside the LiDAR fit a circle of diameter " << 2.0 * circle.radius
-        << " m, outside [" << params.tunnel_diameter_min_m << ", " << params.tunnel_diameter_max_m
-        << "] m: not a tunnel (open space?) or not in metres";
-    return fail(out.str());
-  }
-  if (section.rms_m > params.cross_section_max_rms_m) {
-    out << "the walls beside the LiDAR are " << section.rms_m << " m RMS off a circle (limit "
-        << params.cross_section_max_rms_m << " m): not a circular tunnel";
-    return fail(out.str());
-  }
-  if (circle.centre.norm() >= circle.radius) {
-    out << "the circle fitted to the walls (centre y " << circle.centre.x() << " m, z "
-        << circle.centre.y() << " m, radius " << circle.radius
-        << " m) does not contain the LiDAR: not inside a tunnel";
-    return fail(out.str());
-  }
-  section.valid = true;
+  section.reason = problem + "; a robust fit without the points off the walls failed too: " +
+                   robust_problem;
   return section;
 }
 
@@ -394,9 +498,27 @@ AttitudeEstimate estimate_attitude(const CloudView& cloud,
   const Eigen::Quaterniond& level = estimate.roll_pitch.level_from_lidar;
   const WallCrop crop = crop_walls(cloud, level, params);
   estimate.crop_points = crop.points_level.size();
-  estimate.yaw = yaw_from_wall_normals(estimate_wall_normals(cloud, crop, level, params), params);
-  estimate.aligned_from_lidar = fuse_yaw(level, estimate.yaw.yaw_rad);
+  const std::vector<SurfaceNormal> normals = estimate_wall_normals(cloud, crop, level, params);
+  estimate.yaw = yaw_from_wall_normals(normals, params);
   estimate.cross_section = fit_tunnel_cross_section(crop, estimate.yaw.yaw_rad, params);
+  if (estimate.cross_section.valid && estimate.cross_section.robust) {
+    // Eq. (1) again, from the normals at wall points only (on the circle), and the
+    // cross-section with that yaw.
+    std::vector<SurfaceNormal> on_walls;
+    on_walls.reserve(normals.size());
+    for (const SurfaceNormal& n : normals) {
+      if (estimate.cross_section.crop_inliers[n.crop_index] != 0) on_walls.push_back(n);
+    }
+    const WallYaw wall_yaw = yaw_from_wall_normals(std::move(on_walls), params);
+    if (wall_yaw.valid) {
+      const TunnelCrossSection refit = fit_tunnel_cross_section(crop, wall_yaw.yaw_rad, params);
+      if (refit.valid) {
+        estimate.yaw = wall_yaw;
+        estimate.cross_section = refit;
+      }
+    }
+  }
+  estimate.aligned_from_lidar = fuse_yaw(level, estimate.yaw.yaw_rad);
   if (params.tunnel_diameter_m > 0.0) {
     estimate.tunnel_diameter_m = params.tunnel_diameter_m;
   } else if (estimate.cross_section.valid) {

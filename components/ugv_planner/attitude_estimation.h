@@ -51,6 +51,7 @@ WallCrop crop_walls(const CloudView& cloud, const Eigen::Quaterniond& level_from
 struct SurfaceNormal {
   Eigen::Vector3d normal_level;  ///< unit, level frame, flipped to y >= 0
   double curvature;              ///< lambda_0 / (lambda_0 + lambda_1 + lambda_2), 0 for a plane
+  std::size_t crop_index;        ///< the crop point it was estimated at
 };
 
 /// Normals at up to wall_normal_samples crop points, evenly spread over the crop.
@@ -71,7 +72,12 @@ std::vector<SurfaceNormal> estimate_wall_normals(const CloudView& cloud, const W
 double yaw_from_wall_normal(const Eigen::Vector3d& wall_normal_level);
 
 /// The wall normal and yaw from the normals: the wall_normals_used normals with the
-/// lowest curvature are summed and normalised (the prototype's selection).
+/// lowest curvature are summed and normalised (the prototype's selection), among
+/// the normals that agree on one wall direction (horizontal parts within 30 deg,
+/// either sign): the direction most normals share, tried from the lowest-curvature
+/// ones. A plane across the tunnel (a gate face) gives low-curvature normals along
+/// the axis; summed with the walls' they would turn the yaw. Not valid (yaw 0) with
+/// fewer than wall_min_normals normals or agreeing normals.
 struct WallYaw {
   bool valid = false;
   double yaw_rad = 0.0;                                          ///< eq. (1); 0 when not valid
@@ -89,17 +95,24 @@ WallYaw yaw_from_wall_normals(std::vector<SurfaceNormal> normals, const Attitude
 /// product is q_z * q_b. Both orders agree when roll and pitch are zero.
 Eigen::Quaterniond fuse_yaw(const Eigen::Quaterniond& level_from_lidar, double yaw_rad);
 
-/// The tunnel's circular cross-section in the aligned frame, fitted (algebraic
-/// circle fit, one pass of outlier rejection) to the wall crop projected on the
-/// aligned y-z plane.
+/// The tunnel's circular cross-section in the aligned frame, fitted to the wall
+/// crop projected on the aligned y-z plane: the algebraic circle fit with one pass
+/// of outlier rejection; when that fails the checks (RMS, diameter, LiDAR inside),
+/// a consensus fit (circle_fit.h) that leaves out the crop points off the walls —
+/// a gate face across the tunnel, people, the UAV's or another vehicle's body.
 struct TunnelCrossSection {
   bool valid = false;
   double centre_y_m = 0.0;  ///< tunnel axis, aligned frame (the LiDAR is at y = 0)
   double centre_z_m = 0.0;  ///< axis height above the LiDAR
   double radius_m = 0.0;
-  double rms_m = 0.0;      ///< of the radial residuals of the inliers
-  std::size_t points = 0;  ///< inliers used
-  std::string reason;      ///< why not valid
+  double rms_m = 0.0;           ///< of the radial residuals of the inliers
+  std::size_t points = 0;       ///< inliers used
+  std::size_t crop_points = 0;  ///< crop points fitted
+  /// The consensus fit gave the circle; crop_inliers (per crop point, 1 on the
+  /// circle) says which points are wall.
+  bool robust = false;
+  std::vector<std::uint8_t> crop_inliers;
+  std::string reason;  ///< why not valid
 };
 TunnelCrossSection fit_tunnel_cross_section(const WallCrop& crop, double yaw_rad,
                                             const AttitudeParams& params);
@@ -115,7 +128,9 @@ struct AttitudeEstimate {
   std::size_t crop_points = 0;
 };
 
-/// Runs the whole stage. Preconditions: the cloud passed check_cloud() and the
+/// Runs the whole stage. When the cross-section needed the consensus fit, the yaw
+/// is estimated again from the normals at its wall points only, and the
+/// cross-section refitted with it. Preconditions: the cloud passed check_cloud() and the
 /// specific force check_specific_force(). Never throws on bad data: the parts it
 /// could not estimate are marked not valid with a reason.
 AttitudeEstimate estimate_attitude(const CloudView& cloud,

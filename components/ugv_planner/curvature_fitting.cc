@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/QR>
 
@@ -67,6 +68,13 @@ double EdgeModel::value_m(double x_m) const {
   return y;
 }
 
+double EdgeModel::second_derivative(double x_m) const {
+  const double s = x_m / x_scale_m;
+  double d2y = 0.0;
+  for (int i = degree; i >= 2; --i) d2y = d2y * s + i * (i - 1) * coefficients(i);
+  return d2y / (x_scale_m * x_scale_m);
+}
+
 double EdgeModel::slope(double x_m) const {
   const double s = x_m / x_scale_m;
   double dy = 0.0;
@@ -102,6 +110,111 @@ EdgeModel fit_edge(const std::vector<Eigen::Vector2d>& edge, SegmentShape shape,
   return model;
 }
 
+namespace {
+
+// One edge's points where its bins have none. In a gap between two measured points:
+// the cubic Hermite through them with the edge's slopes there (bin 0's is 0: the
+// aligned frame's x is the walls' direction beside the LiDAR, eq. 1; elsewhere the
+// slope to the nearest measured point at least a bin step away from the gap), which
+// bridges a straight
+// run as straight and an arc as an arc, where the edge's one model over both would
+// bulge by decimetres. Beyond the measured run: from the last (first) measured
+// point along the edge's slope there, with the model's curvature, so the
+// extrapolation continues the data (the model's own slope there can differ: a
+// quadratic over an S-bend). Weight exp(-(d / L)^2) at a distance d from the
+// nearest measured point, L = extrapolation_weight_length_m: a far wall point seen
+// across a long gap (a bend's inner wall reappearing) does not make the gap sure.
+class EdgeInference {
+ public:
+  EdgeInference(const std::vector<EdgePoint>& edge, const EdgeModel& model, double length_m,
+                double baseline_m)
+      : model_(model), length_m_(length_m), baseline_m_(baseline_m) {
+    for (std::size_t j = 0; j < edge.size(); ++j) {
+      if (edge[j].valid) measured_.push_back({j, edge[j].x_m, edge[j].y_m});
+    }
+  }
+
+  // The inferred point at x and its weight.
+  std::pair<double, double> at(double x) const {
+    if (measured_.empty()) return {model_.value_m(x), 1.0};
+    const std::size_t last = measured_.size() - 1;
+    if (x <= measured_.front().x) {
+      return {continued(measured_.front(), slope_ahead(0, true), x),
+              weight(measured_.front().x - x)};
+    }
+    if (x >= measured_[last].x) {
+      return {continued(measured_[last], slope_behind(last, true), x),
+              weight(x - measured_[last].x)};
+    }
+    std::size_t k = 1;
+    while (measured_[k].x < x) ++k;
+    const Sample& a = measured_[k - 1];
+    const Sample& b = measured_[k];
+    const double h = b.x - a.x;
+    const double t = (x - a.x) / h;
+    const double slope_a = a.bin == 0 ? 0.0 : slope_behind(k - 1, false);
+    const double slope_b = slope_ahead(k, false);
+    const double t2 = t * t, t3 = t2 * t;
+    return {(2 * t3 - 3 * t2 + 1) * a.y + (t3 - 2 * t2 + t) * h * slope_a +
+                (-2 * t3 + 3 * t2) * b.y + (t3 - t2) * h * slope_b,
+            weight(std::min(x - a.x, b.x - x))};
+  }
+
+ private:
+  struct Sample {
+    std::size_t bin;
+    double x;
+    double y;
+  };
+  // The edge's slope at measured point k from the nearest measured point at least
+  // the baseline (a bin step) before it, or after it (two extremes of neighbouring
+  // bins can lie centimetres apart in x, and their slope is noise): the secant's
+  // slope, the edge's halfway between them. For an extrapolation (`at_point`) it is
+  // moved to point k with the model's curvature (exact on a parabola); a gap's
+  // bridge takes it as it is (the model's curvature is wrong over a straight run
+  // into a bend). The model's slope without such a point.
+  double slope_behind(std::size_t k, bool at_point) const {
+    for (std::size_t i = k; i-- > 0;) {
+      if (measured_[k].x - measured_[i].x >= baseline_m_) return slope_of(k, i, at_point);
+    }
+    return model_.slope(measured_[k].x);
+  }
+  double slope_ahead(std::size_t k, bool at_point) const {
+    for (std::size_t i = k + 1; i < measured_.size(); ++i) {
+      if (measured_[i].x - measured_[k].x >= baseline_m_) return slope_of(k, i, at_point);
+    }
+    return model_.slope(measured_[k].x);
+  }
+  double slope_of(std::size_t k, std::size_t other, bool at_point) const {
+    const Sample& a = measured_[k];
+    const Sample& b = measured_[other];
+    const double secant = (b.y - a.y) / (b.x - a.x);
+    return at_point ? secant - 0.5 * model_.second_derivative(a.x) * (b.x - a.x) : secant;
+  }
+  // Beyond the measured run: from the end point along the measured slope there,
+  // bending with the model's second derivative (eq. 8's curvature).
+  double continued(const Sample& end, double end_slope, double x) const {
+    const double d = x - end.x;
+    return end.y + end_slope * d + 0.5 * model_.second_derivative(end.x) * d * d;
+  }
+  double weight(double distance_m) const {
+    const double d = distance_m / length_m_;
+    return std::exp(-d * d);
+  }
+  const EdgeModel& model_;
+  double length_m_;
+  double baseline_m_;
+  std::vector<Sample> measured_;
+};
+
+std::size_t measured_ahead(const std::vector<EdgePoint>& edge) {
+  std::size_t count = 0;
+  for (std::size_t j = 1; j < edge.size(); ++j) count += edge[j].valid ? 1 : 0;
+  return count;
+}
+
+}  // namespace
+
 FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter_m,
                                 const CurvatureFitParams& params) {
   FittedBoundaries fit;
@@ -128,39 +241,77 @@ FittedBoundaries fit_boundaries(const BoundaryBins& bins, double tunnel_diameter
     }
     fit.left_from_opposite = !fit.left_model.valid;
     fit.right_from_opposite = !fit.right_model.valid;
-    warning << (fit.left_from_opposite ? "left" : "right") << " boundary inferred from the "
-            << (fit.left_from_opposite ? "right" : "left") << " one and the tunnel diameter "
-            << tunnel_diameter_m << " m (only "
-            << (fit.left_from_opposite ? left_points.size() : right_points.size())
-            << " continuous points)";
+    // An edge the continuity stop ended (occluded behind the bend's inner wall) is
+    // the designed case; one never seen ahead is a fallback.
+    const bool occluded = fit.left_from_opposite ? bins.left_stop_bin < bins.size()
+                                                 : bins.right_stop_bin < bins.size();
+    const std::size_t seen =
+        measured_ahead(fit.left_from_opposite ? bins.left : bins.right);
+    if (!occluded || seen == 0) {
+      warning << (fit.left_from_opposite ? "left" : "right") << " boundary inferred from the "
+              << (fit.left_from_opposite ? "right" : "left") << " one and the tunnel diameter "
+              << tunnel_diameter_m << " m (only "
+              << (fit.left_from_opposite ? left_points.size() : right_points.size())
+              << " continuous points)";
+    }
   }
 
-  // E-bar: measured where continuous, inferred elsewhere, out to the horizon.
+  const EdgeInference left_inference(bins.left, fit.left_model,
+                                     params.extrapolation_weight_length_m, bins.step_m);
+  const EdgeInference right_inference(bins.right, fit.right_model,
+                                      params.extrapolation_weight_length_m, bins.step_m);
+  // E-bar: measured where continuous, inferred elsewhere, over every bin (the bins
+  // beyond the path's horizon pair the last path points across the tunnel).
   double separation_sum = 0.0;
-  for (std::size_t j = 0; j < bins.size() && bins.bin_centre_x_m(j) <= params.path_horizon_m; ++j) {
+  std::size_t separations = 0;
+  for (std::size_t j = 0; j < bins.size(); ++j) {
     const double x = bins.bin_centre_x_m(j);
-    auto inferred = [&](const EdgeModel& own, const EdgeModel& opposite, double side) {
-      if (own.valid) return Eigen::Vector2d(x, own.value_m(x));
-      const double slope = opposite.slope(x);
+    // An edge without a model: the other edge's model shifted by the diameter
+    // across its slope; weight 0 (the centreline rests on the other edge there).
+    auto opposite = [&](const EdgeModel& other, double side) {
+      const double slope = other.slope(x);
       return Eigen::Vector2d(
-          x, opposite.value_m(x) + side * tunnel_diameter_m * std::sqrt(1.0 + slope * slope));
+          x, other.value_m(x) + side * tunnel_diameter_m * std::sqrt(1.0 + slope * slope));
     };
-    const bool left_measured = !fit.left_from_opposite && bins.left[j].valid;
-    const bool right_measured = !fit.right_from_opposite && bins.right[j].valid;
-    fit.left.push_back(left_measured ? Eigen::Vector2d(bins.left[j].x_m, bins.left[j].y_m)
-                                     : inferred(fit.left_model, fit.right_model, +1.0));
-    fit.right.push_back(right_measured ? Eigen::Vector2d(bins.right[j].x_m, bins.right[j].y_m)
-                                       : inferred(fit.right_model, fit.left_model, -1.0));
-    fit.left_measured.push_back(left_measured);
-    fit.right_measured.push_back(right_measured);
-    separation_sum += fit.left.back().y() - fit.right.back().y();
+    auto point = [&](const EdgePoint& measured, const EdgeModel& own, const EdgeInference& inference,
+                     const EdgeModel& other, double side, double* weight) {
+      if (measured.valid) {
+        *weight = 1.0;
+        return Eigen::Vector2d(measured.x_m, measured.y_m);
+      }
+      if (!own.valid) {
+        *weight = 0.0;
+        return opposite(other, side);
+      }
+      const auto inferred = inference.at(x);
+      *weight = inferred.second;
+      return Eigen::Vector2d(x, inferred.first);
+    };
+    double left_weight = 0.0, right_weight = 0.0;
+    fit.left.push_back(point(bins.left[j], fit.left_model, left_inference, fit.right_model, +1.0,
+                             &left_weight));
+    fit.right.push_back(point(bins.right[j], fit.right_model, right_inference, fit.left_model,
+                              -1.0, &right_weight));
+    fit.left_measured.push_back(bins.left[j].valid);
+    fit.right_measured.push_back(bins.right[j].valid);
+    fit.left_weight.push_back(left_weight);
+    fit.right_weight.push_back(right_weight);
+    if (x > params.path_horizon_m) continue;
+    ++fit.path_points;
+    if (bins.left[j].valid && bins.right[j].valid) {
+      // Across the tunnel: the gap in y over the secant of the walls' mean slope.
+      const double slope = 0.5 * ((fit.left_model.valid ? fit.left_model.slope(x) : 0.0) +
+                                  (fit.right_model.valid ? fit.right_model.slope(x) : 0.0));
+      separation_sum += (fit.left.back().y() - fit.right.back().y()) / std::sqrt(1.0 + slope * slope);
+      ++separations;
+    }
   }
-  if (fit.left.empty()) {
+  if (fit.path_points == 0) {
     fit.reason = "no bin lies within the path horizon";
     return fit;
   }
-  fit.mean_separation_m = separation_sum / static_cast<double>(fit.left.size());
-  if (tunnel_diameter_m > 0.0 &&
+  if (separations > 0) fit.mean_separation_m = separation_sum / static_cast<double>(separations);
+  if (tunnel_diameter_m > 0.0 && separations > 0 &&
       std::abs(fit.mean_separation_m - tunnel_diameter_m) >
           params.edge_separation_tolerance_fraction * tunnel_diameter_m) {
     if (warning.tellp() > 0) warning << "; ";
@@ -176,14 +327,17 @@ FittedBoundaries straight_boundaries(const BoundaryBins& bins, double axis_y_m, 
                                      const CurvatureFitParams& params) {
   FittedBoundaries fit;
   fit.shape = SegmentShape::straight;
-  for (std::size_t j = 0; j < bins.size() && bins.bin_centre_x_m(j) <= params.path_horizon_m; ++j) {
+  for (std::size_t j = 0; j < bins.size(); ++j) {
     const double x = bins.bin_centre_x_m(j);
+    if (x <= params.path_horizon_m) ++fit.path_points;
     fit.left.emplace_back(x, axis_y_m + radius_m);
     fit.right.emplace_back(x, axis_y_m - radius_m);
     fit.left_measured.push_back(bins.left[j].valid);
     fit.right_measured.push_back(bins.right[j].valid);
+    fit.left_weight.push_back(1.0);
+    fit.right_weight.push_back(1.0);
   }
-  if (fit.left.empty()) {
+  if (fit.path_points == 0) {
     fit.reason = "no bin lies within the path horizon";
     return fit;
   }

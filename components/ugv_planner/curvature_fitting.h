@@ -50,16 +50,26 @@ struct EdgeModel {
   std::size_t points = 0;
 
   double value_m(double x_m) const;
-  double slope(double x_m) const;  ///< dy/dx
+  double slope(double x_m) const;              ///< dy/dx
+  double second_derivative(double x_m) const;  ///< d^2y/dx^2
 };
 EdgeModel fit_edge(const std::vector<Eigen::Vector2d>& edge, SegmentShape shape,
                    const CurvatureFitParams& params, double x_scale_m);
 
-/// Both boundaries, one point per bin from the first bin to path_horizon_m (so the
-/// two edges have the same count): the measured boundary point where the bin has a
-/// continuous one, the fitted model's value at the bin centre elsewhere. An edge
-/// without enough points for a model is inferred from the opposite edge shifted by
-/// the tunnel diameter (degraded); without either, nothing can be planned.
+/// Both boundaries, one point per bin from the first bin to the binning horizon (so
+/// the two edges have the same count; the first path_points of them lie within
+/// path_horizon_m, the rest pair the last path points across the tunnel in a bend):
+/// the measured boundary point where the bin has a continuous one; in a gap between
+/// measured points the cubic Hermite through them with the edge's slopes there (0
+/// at bin 0: the aligned x runs along the walls beside the LiDAR, eq. 1); beyond
+/// the measured run the edge continued from its last point along its slope there
+/// with the model's (eq. 8) curvature. Each point has a weight for the centreline
+/// (stage 4): 1 measured, exp(-(d / extrapolation_weight_length_m)^2) inferred at
+/// a distance d from the nearest measured point. An edge without enough points for
+/// a model is inferred from the opposite edge shifted by the tunnel diameter,
+/// weight 0 (its measured points keep theirs); degraded unless the continuity stop
+/// ended it (occluded in a bend, the designed case) after some measured points.
+/// Without either model nothing can be planned.
 struct FittedBoundaries {
   bool valid = false;
   std::string reason;   ///< why not valid
@@ -75,13 +85,20 @@ struct FittedBoundaries {
   std::vector<Eigen::Vector2d> right;  ///< E-bar^R
   std::vector<bool> left_measured;     ///< per point: measured (true) or inferred
   std::vector<bool> right_measured;
-  double mean_separation_m = 0.0;  ///< mean of left.y - right.y
+  std::vector<double> left_weight;     ///< per point: how far the centreline trusts it
+  std::vector<double> right_weight;
+  std::size_t path_points = 0;  ///< the points (bins) within fit.path_horizon_m
+  /// Mean width across the tunnel where both edges are measured (within the path
+  /// horizon): left.y - right.y over the secant of the walls' mean slope; 0 if none.
+  double mean_separation_m = 0.0;
 };
 /// The fallback when fit_boundaries() finds too few boundary points ahead (a sluice
 /// gate hides the band at the axis height beyond it; silt or a blockage ahead):
 /// both boundaries straight along the aligned x at axis_y_m +- radius_m, the walls
-/// beside the vehicle from stage 1, one point per bin to the horizon. The points
-/// are marked measured where the bin has a boundary point. Valid, with a warning.
+/// beside the vehicle from stage 1, one point per bin (path_points of them within
+/// the path horizon). The points
+/// are marked measured where the bin has a boundary point, all of weight 1. Valid,
+/// with a warning.
 FittedBoundaries straight_boundaries(const BoundaryBins& bins, double axis_y_m, double radius_m,
                                      const CurvatureFitParams& params);
 

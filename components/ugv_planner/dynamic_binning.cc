@@ -61,6 +61,18 @@ BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& al
 
 void assign_walls(BoundaryBins& bins, double axis_y_m, double radius_m) {
   if (bins.size() == 0) return;
+  // Out to the widest chord: a wall point dz above or below the axis lies
+  // R - sqrt(R^2 - dz^2) inside it on a circular section.
+  const double axis_z = 0.5 * (bins.band_min_z_m + bins.band_max_z_m);
+  const auto widen = [&](EdgePoint& p, double side) {
+    if (!p.valid) return;
+    const double dz = std::min(std::abs(p.z_m - axis_z), radius_m);
+    p.y_m += side * (radius_m - std::sqrt(radius_m * radius_m - dz * dz));
+  };
+  for (std::size_t j = 0; j < bins.size(); ++j) {
+    widen(bins.left[j], +1.0);
+    widen(bins.right[j], -1.0);
+  }
   if (!bins.left[0].valid && !bins.right[0].valid) {
     bins.left[0] = {true, 0.0, axis_y_m + radius_m, 0.0};
     bins.right[0] = {true, 0.0, axis_y_m - radius_m, 0.0};
@@ -93,25 +105,39 @@ void assign_walls(BoundaryBins& bins, double axis_y_m, double radius_m) {
   }
 }
 
-std::size_t stop_at_edge_jump(std::vector<EdgePoint>& edge, double max_jump_m) {
-  std::size_t previous = edge.size();
+std::size_t stop_at_edge_jump(std::vector<EdgePoint>& edge, double max_jump_m,
+                              double min_trend_baseline_m) {
+  std::vector<std::size_t> kept;  // valid bins so far
   for (std::size_t j = 0; j < edge.size(); ++j) {
     if (!edge[j].valid) continue;
-    if (previous != edge.size()) {
-      const double allowed = max_jump_m * static_cast<double>(j - previous);
-      if (std::abs(edge[j].y_m - edge[previous].y_m) > allowed) {
+    if (!kept.empty()) {
+      const EdgePoint& p = edge[kept.back()];
+      // The edge's trend: the slope from the latest earlier point at least the
+      // baseline before the previous one (two extremes of neighbouring bins can lie
+      // centimetres apart in x, and their slope is noise); level without one.
+      double slope = 0.0;
+      for (std::size_t k = kept.size() - 1; k-- > 0;) {
+        const EdgePoint& a = edge[kept[k]];
+        if (p.x_m - a.x_m >= min_trend_baseline_m) {
+          slope = (p.y_m - a.y_m) / (p.x_m - a.x_m);
+          break;
+        }
+      }
+      const double expected = p.y_m + slope * (edge[j].x_m - p.x_m);
+      const double allowed = max_jump_m * static_cast<double>(j - kept.back());
+      if (std::abs(edge[j].y_m - expected) > allowed) {
         for (std::size_t k = j; k < edge.size(); ++k) edge[k].valid = false;
         return j;
       }
     }
-    previous = j;
+    kept.push_back(j);
   }
   return edge.size();
 }
 
 void apply_edge_continuity(BoundaryBins& bins, double max_jump_m) {
-  bins.left_stop_bin = stop_at_edge_jump(bins.left, max_jump_m);
-  bins.right_stop_bin = stop_at_edge_jump(bins.right, max_jump_m);
+  bins.left_stop_bin = stop_at_edge_jump(bins.left, max_jump_m, bins.step_m);
+  bins.right_stop_bin = stop_at_edge_jump(bins.right, max_jump_m, bins.step_m);
 }
 
 }  // namespace flisp::ugv

@@ -64,6 +64,10 @@ BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& al
 /// Makes each bin's extremes the two walls' boundary points. Without this a bin in
 /// which only one wall is in view (the other below the field of view, or occluded in
 /// a curve) would report that wall as both its left and its right boundary.
+///  - Each point is first moved out (away from the axis) to the widest chord of the
+///    circular section at its height: dz from the axis height (the band's middle),
+///    it lies R - sqrt(R^2 - dz^2) inside it, up to 7.7 cm at the band's edge
+///    (1 m) in a 13 m tunnel.
 ///  - The walls beside the LiDAR, from stage 1's cross-section (y = axis_y_m +-
 ///    radius_m at x = 0), become bin 0's boundary points when bin 0 has none: the
 ///    near field, which the band does not reach, is anchored instead of extrapolated.
@@ -74,12 +78,20 @@ BoundaryBins bin_boundaries(const CloudView& cloud, const Eigen::Quaterniond& al
 void assign_walls(BoundaryBins& bins, double axis_y_m, double radius_m);
 
 /// The edge-continuity stop on one edge: walking outwards from the first valid bin,
-/// the first point whose y differs from the previous valid point's by more than
-/// max_jump_m times the number of bins between them invalidates itself and every
-/// later bin. Returns the stop bin (edge.size() when it never stops).
-std::size_t stop_at_edge_jump(std::vector<EdgePoint>& edge, double max_jump_m);
+/// the first point whose y differs from the edge's trend by more than max_jump_m
+/// times the number of bins since the previous valid point invalidates itself and
+/// every later bin. The trend is the line through the previous valid point and the
+/// latest one at least min_trend_baseline_m before it in x (the previous point's y
+/// while there is none): the prototype compared with
+/// the previous point's y, which also stops the walls of a bend once their slope
+/// times the step exceeds max_jump_m (a 60 m radius 20 m ahead), while occlusion
+/// jumps by metres off any trend (the far wall shows behind the near one).
+/// Returns the stop bin (edge.size() when it never stops).
+std::size_t stop_at_edge_jump(std::vector<EdgePoint>& edge, double max_jump_m,
+                              double min_trend_baseline_m);
 
-/// stop_at_edge_jump() on both edges, recording the stop bins.
+/// stop_at_edge_jump() on both edges, the trend's baseline a bin step, recording the
+/// stop bins.
 void apply_edge_continuity(BoundaryBins& bins, double max_jump_m);
 
 }  // namespace flisp::ugv

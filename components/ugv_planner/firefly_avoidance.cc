@@ -6,6 +6,7 @@
 #include <limits>
 #include <numeric>
 
+#include "components/ugv_planner/counter_random.h"
 #include "components/ugv_planner/param_check.h"
 
 namespace flisp::ugv {
@@ -15,17 +16,6 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxFireflies = 64;  // brighter-than sets are 64-bit masks
 constexpr std::size_t kLanes = 4;          // update chains interleaved
-
-// The n-th output of SplitMix64 seeded with `seed` (Steele, Lea, Flood 2014), computed
-// directly from n: a counter-based generator, so a move's random number does not depend
-// on the order in which the moves are computed. Uniform in [0, 1), 53 bits.
-double unit_random(std::uint64_t seed, std::uint64_t n) {
-  std::uint64_t z = seed + (n + 1) * 0x9E3779B97F4A7C15ULL;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
 
 // exp(-x) for x >= 0 from a table with linear interpolation: eq. (20)'s attraction
 // beta0 exp(-gamma r^2) is evaluated for every move (up to N^2 T = 200 000 per

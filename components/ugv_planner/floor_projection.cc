@@ -155,6 +155,7 @@ std::string FloorProjectionParams::validate() const {
   check.range("low_quantile", low_quantile, 0.0, 1.0);
   check.range("floor_layer_m", floor_layer_m, 0.0, 5.0, "m");
   check.count("min_points_per_station", min_points_per_station, 1, 100000);
+  check.range("min_floor_layer_fraction", min_floor_layer_fraction, 0.0, 1.0);
   check.range("smoothing_length_m", smoothing_length_m, 0.0, 1000.0, "m", open);
   check.range("smoothing_length_per_range", smoothing_length_per_range, 0.0, 10.0);
   check.range("huber_threshold_m", huber_threshold_m, 0.0, 10.0, "m", open);
@@ -333,7 +334,8 @@ FloorProfile project_path_onto_floor(const CloudView& cloud,
     }
     FloorStation& station = profile.stations[i];
     station.floor_points = layer;
-    if (layer >= params.min_points_per_station) {
+    if (layer >= params.min_points_per_station &&
+        static_cast<double>(layer) >= params.min_floor_layer_fraction * static_cast<double>(count)) {
       station.observed = true;
       station.measured_z_m = sum_z / static_cast<double>(layer);
       station.measured_s_m = sum_s / static_cast<double>(layer);

@@ -37,6 +37,11 @@ struct FloorProjectionParams {
   double floor_layer_m = 0.05;
   /// A bucket with fewer points in its floor layer is unobserved (bridged).
   std::size_t min_points_per_station = 1;
+  /// ... as is one whose floor layer holds less than this fraction of its candidates:
+  /// the floor is a surface seen from above and fills its layer, while where the
+  /// floor itself is hidden (beside the vehicle, behind a person) the lowest layer is
+  /// the bottom of what stands there, a few of the points on its vertical side.
+  double min_floor_layer_fraction = 0.2;
   /// Smoothing of the profile: the wavelength, in metres, at which the smoother passes
   /// half the amplitude; lambda = (smoothing_length_m / (2 pi station_spacing_m))^4.
   double smoothing_length_m = 4.0;

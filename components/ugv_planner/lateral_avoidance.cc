@@ -16,28 +16,40 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // W_v/2 + M_s from an obstacle are clear).
 constexpr double kClearanceSlack_m = 1e-9;
 
-struct Core {  // arc extent of a cluster's obstacle points
+// A cluster's obstacle points in the corridor (stage 7): their arc extent, and the
+// sum and count of their lateral offsets from the path (where the cluster stands).
+struct Core {
   double start_m;
   double end_m;
+  double lateral_sum_m = 0.0;
+  std::size_t points = 0;
+
+  void add(const Core& other) {
+    start_m = std::min(start_m, other.start_m);
+    end_m = std::max(end_m, other.end_m);
+    lateral_sum_m += other.lateral_sum_m;
+    points += other.points;
+  }
 };
 
-// Arc extents of the blocked segments' obstacle points, split at gaps > merge_gap_m.
+// The blocked segments' obstacle points, split at gaps > merge_gap_m along the path.
 std::vector<Core> cores_from_detection(const ObstacleDetection& detection, std::size_t min_points,
                                        double merge_gap_m) {
-  std::vector<double> arcs;
+  std::vector<std::pair<double, double>> hits;  // (arc length, lateral offset)
   for (std::size_t i = 0; i < detection.segment_hits.size(); ++i) {
     if (detection.segment_hits[i].size() < min_points) continue;
     for (const std::size_t k : detection.segment_hits[i])
-      if (k < detection.points.size()) arcs.push_back(detection.points[k].arc_length_m);
+      if (k < detection.points.size())
+        hits.emplace_back(detection.points[k].arc_length_m, detection.points[k].lateral_offset_m);
   }
-  std::sort(arcs.begin(), arcs.end());
+  std::sort(hits.begin(), hits.end());
   std::vector<Core> cores;
-  for (const double s : arcs) {
-    if (!std::isfinite(s)) continue;
+  for (const auto& [s, lateral] : hits) {
+    if (!std::isfinite(s) || !std::isfinite(lateral)) continue;
     if (cores.empty() || s - cores.back().end_m > merge_gap_m)
-      cores.push_back({s, s});
+      cores.push_back({s, s, lateral, 1});
     else
-      cores.back().end_m = s;
+      cores.back().add({s, s, lateral, 1});
   }
   return cores;
 }
@@ -49,11 +61,43 @@ void merge_cores(std::vector<Core>& cores, double merge_gap_m) {
   std::vector<Core> merged;
   for (const Core& c : cores) {
     if (!merged.empty() && c.start_m - merged.back().end_m <= merge_gap_m)
-      merged.back().end_m = std::max(merged.back().end_m, c.end_m);
+      merged.back().add(c);
     else
       merged.push_back(c);
   }
   cores = merged;
+}
+
+// The side of a cluster to pass it on: the side the vehicle is on, +1 left, -1
+// right, 0 when it is within kSideDeadband_m of the cluster's mean lateral position
+// (either side). Both are from the axis as stage 8 sees it: the cluster relative to
+// the path to drive (pose-corrected, eq. 24), so a vehicle turning towards one side
+// sees the cluster further to the other. Eq. (19) is symmetric about the axis: for an
+// obstacle on it the two sides are near equally bright and the choice flipped from
+// frame to frame, while the vehicle, already moving to one side, got paths to the
+// other and crawled.
+constexpr double kSideDeadband_m = 0.1;
+int passing_side(const Core& core, const FloorCrossSection& section) {
+  if (core.points == 0) return 0;
+  const double cluster = section.path_offset_from_axis_m +
+                         core.lateral_sum_m / static_cast<double>(core.points);
+  const double vehicle = section.vehicle_offset_from_axis_m;
+  if (std::abs(vehicle - cluster) <= kSideDeadband_m) return 0;
+  return vehicle > cluster ? 1 : -1;
+}
+
+// The other side closed: points every required clearance from the cluster's mean
+// position to beyond the interval's end on that side, so no position there is clear
+// (between two of them the clearance is half of what is needed).
+std::vector<double> closing_other_side(double cluster_m, int side, double limit_m,
+                                       double required_m) {
+  std::vector<double> closed;
+  const double end = -side * (limit_m + required_m);
+  for (double y = cluster_m; side > 0 ? y > end : y < end; y -= side * required_m) {
+    closed.push_back(y);
+  }
+  closed.push_back(end);
+  return closed;
 }
 
 // Path points [first, last] covering [start_m, end_m]: arc[first] <= start, arc[last] >= end
@@ -233,11 +277,26 @@ LateralAvoidance avoid_obstacles(const CloudView& cloud, const std::vector<Eigen
       std::vector<double> from_axis;
       for (auto it = begin; it != end; ++it) from_axis.push_back(a + it->lateral_offset_m);
       c.obstacle_points = from_axis.size();
-      const LateralCost cost(std::move(from_axis), section.radius_m, fp);
+      LateralCost cost(from_axis, section.radius_m, fp);
       const LateralOptimum widest = cost.widest_gap();
       c.widest_gap_y_m = widest.y_m;
       c.widest_gap_clearance_m = widest.clearance_m;
-      const LateralOptimum clear = cost.best_clear_position();
+      LateralOptimum clear = cost.best_clear_position();
+      // On the vehicle's side of the cluster when a clear position exists there.
+      c.side = passing_side(cores[k], section);
+      if (c.side != 0 && clear.found) {
+        const double centre = a + cores[k].lateral_sum_m / static_cast<double>(cores[k].points);
+        for (const double y : closing_other_side(centre, c.side, limit, required))
+          from_axis.push_back(y);
+        LateralCost sided(std::move(from_axis), section.radius_m, fp);
+        const LateralOptimum sided_clear = sided.best_clear_position();
+        if (sided_clear.found) {
+          cost = std::move(sided);
+          clear = sided_clear;
+        } else {
+          c.side = 0;
+        }
+      }
       if (!cost.has_interval() || !clear.found) {
         result.clusters.push_back(c);
         std::ostringstream out;

@@ -66,6 +66,10 @@ struct AvoidedCluster {
   std::size_t first_point = 0;  ///< path points moved by the full offset
   std::size_t last_point = 0;
   std::size_t obstacle_points = 0;  ///< gathered points the search saw
+  /// The side it is passed on by preference: the vehicle's side of the cluster's
+  /// mean position (+1 left, -1 right), when a clear position exists there; 0: the
+  /// search chose freely (the vehicle right behind it, or its side blocked).
+  int side = 0;
   double y_best_m = 0.0;            ///< Alg. 2's y_best, from the axis
   double offset_m = 0.0;            ///< y_best - FloorCrossSection::path_offset_from_axis_m
   double clearance_m = 0.0;         ///< min |y_best - y_obs| (true lateral clearance)

@@ -28,6 +28,9 @@ struct FloorCrossSection {
   double floor_depth_m = 6.5;
   /// The path's lateral position from the axis, + left (the centreline: about 0).
   double path_offset_from_axis_m = 0.0;
+  /// The vehicle's (the LiDAR's) lateral position from the axis, + left: stage 8
+  /// passes an obstacle on the side the vehicle is on (lateral_avoidance.h).
+  double vehicle_offset_from_axis_m = 0.0;
 
   /// "" when usable, else e.g. "cross_section.radius_m = 0 is outside (0, 100] m".
   std::string validate() const;

@@ -57,6 +57,9 @@ std::string PoseCorrectionParams::validate() const {
   ParamCheck check("pose_correction");
   check.range("yaw_shrink", yaw_shrink, 0.0, 1.0);
   check.range("roll_shrink", roll_shrink, 0.0, 1.0);
+  check.range("lateral_shrink", lateral_shrink, 0.0, 1.0);
+  check.range("entry_max_heading_rad", entry_max_heading_rad, 0.0, 1.5, "rad",
+              ParamCheck::open_low);
   return check.message();
 }
 

@@ -83,6 +83,15 @@ struct PoseCorrectionParams {
   double yaw_shrink = 0.3;
   /// f_shrink of eq. (21) for the roll (prototype 0.1).
   double roll_shrink = 0.1;
+  /// The same for the vehicle's lateral offset from the path's start (vehicle_entry.h):
+  /// the fraction of it by which the path's start is moved onto the vehicle. Not in
+  /// the paper, whose path starts on the centreline beside an off-centre vehicle
+  /// (after passing a person: 1.3 m to its side, where a non-holonomic vehicle can
+  /// only turn towards it on the spot). 0: the paper's.
+  double lateral_shrink = 1.0;
+  /// The entry's steepest heading against the path (its length is 1.5 times the
+  /// offset over the tangent of this).
+  double entry_max_heading_rad = 0.2;
 
   /// "" when usable, else the first problem naming the field, its value and the allowed
   /// range, e.g. "pose_correction.yaw_shrink = 2 is outside [0, 1]". NaN never passes.

@@ -64,6 +64,15 @@ struct AttitudeParams {
   double tunnel_diameter_max_m = 30.0;
   /// Largest RMS distance of the crop points from the fitted cross-section circle.
   double cross_section_max_rms_m = 0.15;
+  /// When the plain circle fit fails its checks, a consensus (RANSAC) fit leaves out
+  /// the crop points that are not wall (gate faces, people, vehicles): a point within
+  /// this of a candidate circle is on it.
+  double cross_section_inlier_tolerance_m = 0.1;
+  /// The consensus circle is the tunnel's only with at least this fraction of the
+  /// crop on it (inside a gate's opening about a quarter of the crop is tunnel wall).
+  double cross_section_min_inlier_fraction = 0.15;
+  /// Three-point candidates the consensus fit tries (deterministic draws).
+  std::size_t cross_section_consensus_samples = 64;
   /// With a fixed tunnel_diameter_m, an estimate differing by more than this fraction
   /// degrades the plan (wrong tunnel, wrong config or wrong units).
   double diameter_mismatch_fraction = 0.2;
@@ -112,6 +121,10 @@ struct CurvatureFitParams {
   /// The boundaries (and so the path) are extended at the bin step to this x
   /// (paper: 50 m planning horizon). At most BinningParams::horizon_m.
   double path_horizon_m = 50.0;
+  /// An edge point inferred d metres from the edge's nearest measured point weighs
+  /// exp(-(d / this)^2) in the centreline (stage 4) against the other edge: past the
+  /// inner wall's tangent point in a bend the outer wall, still in view, carries it.
+  double extrapolation_weight_length_m = 6.0;
   /// Fitted boundaries whose mean separation differs from the tunnel diameter by more
   /// than this fraction degrade the plan.
   double edge_separation_tolerance_fraction = 0.25;

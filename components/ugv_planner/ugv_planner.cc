@@ -16,6 +16,7 @@
 #include "components/ugv_planner/obstacle_detection.h"
 #include "components/ugv_planner/path_pruning.h"
 #include "components/ugv_planner/pose_correction.h"
+#include "components/ugv_planner/vehicle_entry.h"
 
 namespace flisp::ugv {
 
@@ -27,6 +28,12 @@ namespace {
 constexpr double kCeilingMarginM = 0.5;
 // Points more than this behind the LiDAR are not kept: the path starts ahead of it.
 constexpr float kBehindMarginM = 0.5f;
+// Stage 6's IRLS weight of a floor station that the fit did not down-weight
+// (Huber's weight is 1 within huber_threshold_m of the profile).
+constexpr double kTrustedFloorWeight = 0.9;
+// Stage 8's floor depth is the median over this many of the first such stations
+// (0.5 m apart: the first few metres of floor in view).
+constexpr std::size_t kFloorDepthStations = 9;
 // Added to the near-path selection's half-width (float rounding, the floor
 // profile's bucket edges).
 constexpr double kNearPathMarginM = 0.3;
@@ -38,10 +45,8 @@ constexpr double kNearPathMarginM = 0.3;
 // the boundary band beyond it while its opening still shows the floor.
 double view_reach_m(const FittedBoundaries& boundaries, const FloorProfile& profile) {
   double reach = 0.0;
-  for (std::size_t i = 0; i < boundaries.left.size(); ++i) {
+  for (std::size_t i = 0; i < boundaries.path_points; ++i) {
     if (boundaries.left_measured[i]) reach = std::max(reach, boundaries.left[i].x());
-  }
-  for (std::size_t i = 0; i < boundaries.right.size(); ++i) {
     if (boundaries.right_measured[i]) reach = std::max(reach, boundaries.right[i].x());
   }
   for (const FloorStation& station : profile.stations) {
@@ -91,15 +96,42 @@ double pose_correction_shift_bound_m(const std::vector<Eigen::Vector2d>& path,
   return 1.1 * bound;
 }
 
+// How far start_at_vehicle() can move a point of the path sideways: the vehicle's
+// (the LiDAR's, y = 0) offset from the path's start, times lateral_shrink.
+double entry_shift_bound_m(const std::vector<Eigen::Vector2d>& path,
+                           const PoseCorrectionParams& params) {
+  return path.empty() ? 0.0 : params.lateral_shrink * std::abs(path.front().y());
+}
+
 // Stage 8's view of the cross-section at the vehicle: R_pipe, how deep the floor
-// under the path lies below the axis (R for a clean circular invert, less on silt)
-// and the path's offset from the axis.
+// under the path lies below the axis (R for a clean circular invert, less on silt),
+// the path's offset from the axis and the vehicle's. The depth is the median over
+// the first floor stations observed and not down-weighted by the profile's fit
+// (stage 6), not the path's first point: the floor beside the vehicle is out of the
+// LiDAR's view, and the profile's start there follows whatever its first stations
+// hold (a person's feet, a lone return off a leg): 0.18-0.7 m too high in the closed
+// loop, which made the floor across the tunnel an obstacle. Without such stations,
+// the path's start (the cross-section's invert when there is no profile).
 FloorCrossSection floor_cross_section(const TunnelCrossSection& section, double diameter_m,
-                                      const Eigen::Vector3d& path_start) {
+                                      const Eigen::Vector3d& path_start,
+                                      const FloorProfile& profile) {
   FloorCrossSection floor;
   floor.radius_m = 0.5 * diameter_m;
-  floor.floor_depth_m = std::clamp(section.centre_z_m - path_start.z(), 0.0, floor.radius_m);
+  std::vector<double> depths;
+  for (const FloorStation& station : profile.stations) {
+    if (station.weight < kTrustedFloorWeight) continue;
+    depths.push_back(section.centre_z_m - station.z_m);
+    if (depths.size() == kFloorDepthStations) break;
+  }
+  double depth = section.centre_z_m - path_start.z();
+  if (!depths.empty()) {
+    const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+    std::nth_element(depths.begin(), middle, depths.end());
+    depth = *middle;
+  }
+  floor.floor_depth_m = std::clamp(depth, 0.0, floor.radius_m);
   floor.path_offset_from_axis_m = path_start.y() - section.centre_y_m;
+  floor.vehicle_offset_from_axis_m = -section.centre_y_m;  // the LiDAR is at y = 0
   return floor;
 }
 
@@ -164,6 +196,14 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     return finish(PlanStatus::stopped, "no tunnel walls in view: " + section.reason);
   }
   if (!attitude.yaw.valid) warnings.push_back(attitude.yaw.reason);
+  if (section.robust) {
+    std::ostringstream out;
+    out << "the walls beside the LiDAR fit a circle only without " << section.crop_points - section.points
+        << " of their " << section.crop_points
+        << " crop points (a gate face, people or a vehicle beside it): robust fit, RMS "
+        << section.rms_m << " m";
+    warnings.push_back(out.str());
+  }
   if (!attitude.diameter_estimated) {
     const double estimated = 2.0 * section.radius_m;
     if (std::abs(estimated - attitude.tunnel_diameter_m) >
@@ -230,7 +270,7 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   std::vector<Eigen::Vector2d> initial;
   {
     ScopedStageTimer timer(plan.timings, "centreline");
-    initial = centreline(boundaries.left, boundaries.right);
+    initial = centreline(boundaries, 0.5 * attitude.tunnel_diameter_m);
   }
 
   OutlierCorrection corrected;
@@ -247,16 +287,17 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     const double half_width =
         std::max(params.floor_projection.band_half_width_m, params.obstacles.lateral_half_width_m) +
         pose_correction_shift_bound_m(corrected.path, attitude, params.pose_correction) +
-        kNearPathMarginM;
+        entry_shift_bound_m(corrected.path, params.pose_correction) + kNearPathMarginM;
     select_near_path(workspace.aligned.low, corrected.path, half_width, workspace.aligned.near);
   }
   const CloudView near = workspace.aligned.near.view();
 
   std::vector<Eigen::Vector3d> floor_path;  // stage 6, in the aligned frame
+  FloorProfile profile;
   {
     ScopedStageTimer timer(plan.timings, "floor");
-    const FloorProfile profile = project_path_onto_floor(near, identity, corrected.path,
-                                                         params.floor_projection, params.input);
+    profile = project_path_onto_floor(near, identity, corrected.path, params.floor_projection,
+                                      params.input);
     plan.floor = profile.status;
     plan.view_reach_m = view_reach_m(boundaries, profile);
     if (profile.status == FloorProjectionStatus::sparse) warnings.push_back(profile.reason);
@@ -292,6 +333,14 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     warnings.push_back(out.str());
   }
 
+  // P_fit, the tunnel's centreline on the floor, before pose correction and avoidance.
+  const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
+  plan.centreline_m.reserve(floor_path.size());
+  for (const Eigen::Vector3d& p : floor_path) plan.centreline_m.push_back(lidar_from_aligned * p);
+
+  // Stage 8's cross-section: R, the floor's depth, the centreline's offset at its start.
+  const FloorCrossSection floor_section =
+      floor_cross_section(section, attitude.tunnel_diameter_m, floor_path.front(), profile);
   std::vector<Eigen::Vector3d> drive_path;  // the path to drive, aligned frame
   {
     ScopedStageTimer timer(plan.timings, "pose_correction");
@@ -309,7 +358,7 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
     ScopedStageTimer timer(plan.timings, "avoidance");
     const LateralAvoidance avoided = avoid_obstacles(
         low, drive_path, Eigen::Vector3d::UnitZ(), obstacles,
-        floor_cross_section(section, attitude.tunnel_diameter_m, drive_path.front()),
+        floor_section,
         avoidance_params(params));
     plan.avoided = avoided.clusters;
     if (avoided.status == AvoidanceStatus::infeasible) {
@@ -322,8 +371,46 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   }
 
   {
+    // The start moved onto the vehicle (vehicle_entry.h), after stages 7-8 so that
+    // their floor model (the path along the axis) holds; the moved part, to the first
+    // point left where it was, is checked with stage 7's corridor (its floor raised by
+    // the floor's rise across it) and kept only when nothing is in it.
+    ScopedStageTimer timer(plan.timings, "vehicle_entry");
+    FloorCrossSection entry_floor = floor_section;
+    entry_floor.path_offset_from_axis_m = drive_path.front().y() - section.centre_y_m;
+    VehicleEntry entry =
+        start_at_vehicle(drive_path, 0.0, params.pose_correction.lateral_shrink,
+                         params.pose_correction.entry_max_heading_rad, entry_floor);
+    if (entry.moved_points > 0) {
+      const std::size_t end = std::min(entry.moved_points + 1, entry.path_m.size());
+      const std::vector<Eigen::Vector3d> moved(entry.path_m.begin(),
+                                               entry.path_m.begin() + static_cast<std::ptrdiff_t>(end));
+      // Stage 7's boxes are flat: off the axis the circular floor rises across them,
+      // by at most this at the entry's farthest point from the axis.
+      const double farthest = std::max(std::abs(entry_floor.path_offset_from_axis_m),
+                                       std::abs(floor_section.vehicle_offset_from_axis_m));
+      ObstacleDetectionParams entry_corridor = params.obstacles;
+      entry_corridor.checked_fraction = 1.0;
+      entry_corridor.min_height_above_path_m +=
+          entry_floor.floor_rise_m(farthest + entry_corridor.lateral_half_width_m) -
+          entry_floor.floor_rise_m(farthest);
+      if (moved.size() >= 2 &&
+          detect_obstacles(near, moved, entry_corridor, Eigen::Vector3d::UnitZ()).blocked()) {
+        // The vehicle cannot get onto the path without passing that close to an
+        // obstacle (one crossing in front of it, one it is beside): it waits.
+        std::ostringstream out;
+        out << "blocked: the way from the vehicle onto the path (" << std::abs(entry.offset_m)
+            << " m aside, over " << moved.back().x() << " m) passes an obstacle closer than "
+            << params.obstacles.lateral_half_width_m << " m";
+        return finish(PlanStatus::stopped, out.str());
+      }
+      plan.vehicle_entry_m = entry.offset_m;
+      drive_path = std::move(entry.path_m);
+    }
+  }
+
+  {
     ScopedStageTimer timer(plan.timings, "pruning");
-    const Eigen::Quaterniond lidar_from_aligned = attitude.aligned_from_lidar.conjugate();
     std::vector<Eigen::Vector3d> lidar_path;
     lidar_path.reserve(drive_path.size());
     for (const Eigen::Vector3d& p : drive_path) lidar_path.push_back(lidar_from_aligned * p);
@@ -340,6 +427,7 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
   for (const Eigen::Vector3d& p : plan.path_m) {
     if (!p.allFinite()) {
       plan.path_m.clear();
+      plan.centreline_m.clear();
       return finish(PlanStatus::stopped, "the path has non-finite points (a planner bug)");
     }
   }
@@ -382,6 +470,7 @@ UgvPlan plan_with(const CloudView& cloud, const Eigen::Vector3d& specific_force_
     run_stages(cloud, specific_force_mps2, params, workspace, result);
     if (result.status != PlanStatus::ok && result.status != PlanStatus::degraded) {
       result.path_m.clear();
+      result.centreline_m.clear();
     }
   }
   return result;
@@ -413,6 +502,7 @@ UgvPlan UgvPlanner::plan(const CloudView& cloud, const Eigen::Vector3d& specific
     result.status = PlanStatus::stopped;
     result.reason = "step loss: " + step_loss_.reason();
     result.path_m.clear();
+    result.centreline_m.clear();
   }
   return result;
 }

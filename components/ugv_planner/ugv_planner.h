@@ -42,6 +42,12 @@ struct UgvPlan {
   /// ordered away from the vehicle out to path_horizon_m: one per bin, less the
   /// collinear points pruning removed. Empty unless status is ok or degraded.
   std::vector<Eigen::Vector3d> path_m;
+  /// The tunnel's centreline on the floor as stages 1-6 found it (P_fit: the
+  /// centreline of eq. 9, corrected (Alg. 1) and on the floor profile), before pose
+  /// correction and obstacle avoidance moved the path off it; LiDAR frame (the
+  /// exact q_d^-1), one point per bin, not pruned. Empty whenever path_m is. The
+  /// UAV planner's P_h is projected from it (paper IV-B).
+  std::vector<Eigen::Vector3d> centreline_m;
 
   // What the stages found (zero/identity where a stage did not run).
   double roll_rad = 0.0;
@@ -65,6 +71,9 @@ struct UgvPlan {
   /// when it failed), over how many points, and how many collinear points pruning
   /// removed.
   bool pose_correction_applied = false;
+  /// How far the path's start was moved sideways onto the vehicle (vehicle_entry.h),
+  /// aligned frame, + left; 0 when it was not.
+  double vehicle_entry_m = 0.0;
   std::size_t pose_transition_points = 0;
   std::size_t points_pruned = 0;
   /// Stage 10's input: how far ahead (aligned x, m) the scan shows measured tunnel
@@ -72,7 +81,8 @@ struct UgvPlan {
   double view_reach_m = 0.0;
   /// Per stage ("input", "attitude", "align", "binning", "curvature_fit", "centreline",
   /// "outliers", "near_path", "floor", "pose_correction", "obstacles", "avoidance" (only when
-  /// something blocks the corridor), "pruning") and "total", in milliseconds.
+  /// something blocks the corridor), "vehicle_entry", "pruning") and "total", in
+  /// milliseconds.
   StageTimings timings;
 };
 

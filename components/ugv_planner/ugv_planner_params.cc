@@ -46,6 +46,11 @@ std::string UgvPlannerParams::validate() const {
                 ParamCheck::number(at.tunnel_diameter_min_m) + ", " +
                 ParamCheck::number(at.tunnel_diameter_max_m) + "] m");
   c.range("cross_section_max_rms_m", at.cross_section_max_rms_m, 0.0, 10.0, "m", open);
+  c.range("cross_section_inlier_tolerance_m", at.cross_section_inlier_tolerance_m, 0.0, 10.0, "m",
+          open);
+  c.range("cross_section_min_inlier_fraction", at.cross_section_min_inlier_fraction, 0.0, 1.0, "",
+          open);
+  c.count("cross_section_consensus_samples", at.cross_section_consensus_samples, 1, 100000);
   c.range("diameter_mismatch_fraction", at.diameter_mismatch_fraction, 0.0, 1.0, "", open);
 
   const BinningParams& b = binning;
@@ -90,6 +95,7 @@ std::string UgvPlannerParams::validate() const {
                 " must be at least fit.curve_degree + 1 = " + std::to_string(f.curve_degree + 1));
   c.range("path_horizon_m", f.path_horizon_m, 0.0, b.horizon_m, "m (at most binning.horizon_m)",
           open);
+  c.range("extrapolation_weight_length_m", f.extrapolation_weight_length_m, 0.0, 1000.0, "m", open);
   c.range("edge_separation_tolerance_fraction", f.edge_separation_tolerance_fraction, 0.0, 1.0, "",
           open);
 

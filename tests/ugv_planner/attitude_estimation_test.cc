@@ -181,18 +181,94 @@ TEST_CASE("no walls in view, or not a tunnel", "[attitude]") {
     CHECK_THAT(a.cross_section.reason, Catch::Contains("outside [2, 30] m: not a tunnel"));
   }
   SECTION("too few normals: yaw 0 with a reason") {
-    std::vector<SurfaceNormal> normals(10, SurfaceNormal{Eigen::Vector3d::UnitY(), 0.01});
+    std::vector<SurfaceNormal> normals(10, SurfaceNormal{Eigen::Vector3d::UnitY(), 0.01, 0});
     const WallYaw yaw = yaw_from_wall_normals(normals, AttitudeParams{});
     CHECK_FALSE(yaw.valid);
     CHECK(yaw.reason == "only 10 wall normals beside the LiDAR (need 30); yaw taken as 0");
   }
   SECTION("normals of a floor carry no yaw") {
     std::vector<SurfaceNormal> normals(
-        40, SurfaceNormal{Eigen::Vector3d(0.0, 0.1, 1.0).normalized(), 0.0});
+        40, SurfaceNormal{Eigen::Vector3d(0.0, 0.1, 1.0).normalized(), 0.0, 0});
     const WallYaw yaw = yaw_from_wall_normals(normals, AttitudeParams{});
     CHECK_FALSE(yaw.valid);
     CHECK_THAT(yaw.reason, Catch::Contains("floor or ceiling, not walls"));
   }
+}
+
+TEST_CASE("normals of a plane across the tunnel do not turn the yaw", "[attitude]") {
+  // A gate face's normals (along the axis, flipped to +x or -x by the sign of their
+  // tiny y) have the lowest curvature: eq. (1) on them and the walls' would be off.
+  std::vector<SurfaceNormal> normals;
+  for (std::size_t i = 0; i < 40; ++i) {
+    const double z = (i % 2 == 0 ? 0.7 : -0.7);
+    normals.push_back({Eigen::Vector3d(0.0, std::sqrt(1.0 - z * z), z), 0.002, i});
+  }
+  for (std::size_t i = 0; i < 12; ++i) {
+    normals.push_back({Eigen::Vector3d(i % 3 == 0 ? -1.0 : 1.0, 0.001, 0.0), 0.0005, 40 + i});
+  }
+  const WallYaw yaw = yaw_from_wall_normals(normals, AttitudeParams{});
+  REQUIRE(yaw.valid);
+  CHECK(yaw.yaw_rad == Approx(0.0).margin(1e-9));
+  CHECK(yaw.normals_used == 30);
+  // Too few agreeing: yaw 0 with a reason.
+  std::vector<SurfaceNormal> mixed(normals.begin() + 20, normals.end());
+  const WallYaw few = yaw_from_wall_normals(mixed, AttitudeParams{});
+  CHECK_FALSE(few.valid);
+  CHECK_THAT(few.reason, Catch::Contains("agree on one wall direction"));
+}
+
+TEST_CASE("the cross-section with a gate face, its opening or a person in the crop",
+          "[attitude]") {
+  struct Case {
+    const char* name;
+    TunnelScanSpec spec;
+    bool robust;  // the plain fit fails, the consensus fit gives the circle
+    std::vector<double> diameters;  // configured (0: estimated)
+  };
+  std::vector<Case> cases;
+  {
+    TunnelScanSpec spec;  // the face 1.7 m ahead, a 5 x 4.5 m opening
+    spec.gates.push_back({2.45, 1.5, 5.0, 4.5});
+    cases.push_back({"a gate face 1.7 m ahead", spec, true, {0.0, 13.0}});
+  }
+  {
+    // 0.3 m into the opening of a 1.5 m thick gate. Only with the diameter known:
+    // without it the opening's two sides fit a circle of their own (docs, known limits).
+    TunnelScanSpec spec;
+    spec.gates.push_back({0.45, 1.5, 5.0, 4.5});
+    cases.push_back({"inside the gate's opening", spec, true, {13.0}});
+  }
+  {
+    // A person 0.6 m beside the LiDAR: the plain fit's one pass of outlier rejection
+    // already leaves it out.
+    TunnelScanSpec spec;
+    spec.people.push_back({0.2, -0.85});
+    cases.push_back({"a person beside the LiDAR", spec, false, {0.0, 13.0}});
+  }
+  for (const Case& c : cases) {
+    for (const double diameter : c.diameters) {
+      INFO(c.name << ", configured diameter " << diameter);
+      AttitudeParams params;
+      params.tunnel_diameter_m = diameter;
+      const AttitudeEstimate a = estimate(make_tunnel_scan(c.spec), params);
+      INFO(a.cross_section.reason);
+      REQUIRE(a.cross_section.valid);
+      CHECK(a.cross_section.robust == c.robust);
+      CHECK(a.cross_section.centre_y_m == Approx(0.0).margin(0.03));
+      CHECK(a.cross_section.centre_z_m == Approx(6.5 - 1.2).margin(0.03));
+      CHECK(a.cross_section.radius_m == Approx(6.5).margin(0.03));
+      CHECK(a.cross_section.points < a.cross_section.crop_points);
+      REQUIRE(a.yaw.valid);
+      CHECK(a.yaw.yaw_rad == Approx(0.0).margin(kYawToleranceRad));
+    }
+  }
+}
+
+TEST_CASE("a clean tunnel needs no consensus fit", "[attitude]") {
+  const AttitudeEstimate a = estimate(make_tunnel_scan(TunnelScanSpec{}));
+  REQUIRE(a.cross_section.valid);
+  CHECK_FALSE(a.cross_section.robust);
+  CHECK(a.cross_section.crop_inliers.empty());
 }
 
 TEST_CASE("a configured diameter is used as given", "[attitude]") {

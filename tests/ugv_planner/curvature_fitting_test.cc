@@ -102,8 +102,9 @@ TEST_CASE("the fit bridges the near field and holes, to the horizon, both edges 
   REQUIRE(fit.valid);
   CHECK(fit.warning.empty());
   CHECK(fit.shape == SegmentShape::straight);
-  REQUIRE(fit.left.size() == 17);  // bin centres up to 49.5 m <= 50 m
-  REQUIRE(fit.right.size() == 17);
+  CHECK(fit.path_points == 17);  // bin centres up to 49.5 m <= 50 m
+  REQUIRE(fit.left.size() == 19);  // every bin, to pair the last path points
+  REQUIRE(fit.right.size() == 19);
   for (std::size_t j = 0; j < fit.left.size(); ++j) {
     INFO("bin " << j);
     const bool measured = j >= 4 && j != 7 && j != 8 && j != 11;
@@ -125,8 +126,51 @@ TEST_CASE("a curved segment is extrapolated along its parabola", "[curvature]") 
   REQUIRE(fit.valid);
   CHECK(fit.shape == SegmentShape::curved);
   CHECK(fit.left_model.degree == 2);
-  CHECK(fit.left.back().y() == Approx(centre(49.5) + 6.5));
+  // Beyond the measured run (bin 10, x = 31.5 m) along the edge's slope there and
+  // the model's curvature; before it back to bin 0 likewise: exact on a parabola.
+  const std::size_t last = fit.path_points - 1;
+  CHECK(fit.left[last].y() == Approx(centre(49.5) + 6.5));
   CHECK(fit.right.front().y() == Approx(centre(1.5) - 6.5));
+  // Weights fall with the distance from the measured run.
+  CHECK(fit.left_weight[10] == 1.0);
+  CHECK(fit.left_weight[12] < fit.left_weight[11]);
+  CHECK(fit.left_weight[11] < 1.0);
+}
+
+TEST_CASE("a gap is bridged along the edge's own shape, not the model's bulge", "[curvature]") {
+  // Straight for 20 m, then bending on a 60 m radius: one quadratic over all of it
+  // bulges by decimetres over the straight part; the Hermite bridge from the walls
+  // beside the LiDAR (bin 0, slope 0 in the aligned frame) to the first points in
+  // view follows the straight.
+  const CurvatureFitParams params;
+  auto wall = [](double x) { return x < 20.0 ? 6.5 : 6.5 + (x - 20.0) * (x - 20.0) / 120.0; };
+  const BoundaryBins bins = synthetic_bins(wall, [](double) { return -6.5; },
+                                           [](std::size_t j) { return j == 0 || j >= 4; });
+  const FittedBoundaries fit = fit_boundaries(bins, 13.0, params);
+  REQUIRE(fit.valid);
+  REQUIRE(fit.shape == SegmentShape::curved);
+  for (std::size_t j = 1; j <= 3; ++j) {
+    INFO("bin " << j);
+    CHECK(fit.left[j].y() == Approx(6.5).margin(0.01));
+    CHECK(std::abs(fit.left_model.value_m(fit.left[j].x()) - 6.5) > 0.02);  // the model bulges
+  }
+}
+
+TEST_CASE("close neighbours in x give no slope of their own", "[curvature]") {
+  // The last two points 4 cm apart in x and 5 cm in y (the extremes of two bins
+  // either side of a bin boundary, with range noise): their slope is -1.25 and
+  // would carry the edge 25 m sideways by the horizon; the edge's is about 0.
+  const CurvatureFitParams params;
+  BoundaryBins bins = synthetic_bins([](double) { return 6.5; }, [](double) { return -6.5; },
+                                     [](std::size_t j) { return j >= 4 && j <= 10; });
+  bins.left[9] = {true, 29.63, 6.5, 5.3};
+  bins.left[10] = {true, 29.67, 6.45, 5.3};
+  const FittedBoundaries fit = fit_boundaries(bins, 13.0, params);
+  REQUIRE(fit.valid);
+  for (std::size_t j = 11; j < fit.path_points; ++j) {
+    INFO("bin " << j);
+    CHECK(std::abs(fit.left[j].y() - 6.5) < 0.4);
+  }
 }
 
 TEST_CASE("an edge without points is inferred from the other one", "[curvature]") {

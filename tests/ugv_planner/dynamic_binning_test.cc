@@ -120,24 +120,41 @@ TEST_CASE("the edge-continuity stop", "[binning]") {
   const double nan = std::nan("");
   SECTION("a continuous edge never stops") {
     auto e = edge({6.5, 6.6, 6.9, 7.5, 8.4});
-    CHECK(stop_at_edge_jump(e, 1.0) == 5);
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 5);
     for (const auto& p : e) CHECK(p.valid);
   }
   SECTION("a jump of more than 1 m stops the edge there for good") {
     auto e = edge({6.5, 6.6, 6.7, -1.0, 6.8, 6.9});
-    CHECK(stop_at_edge_jump(e, 1.0) == 3);
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 3);
     CHECK(e[2].valid);
     for (std::size_t j = 3; j < e.size(); ++j) CHECK_FALSE(e[j].valid);
   }
   SECTION("across empty bins the allowance grows with the gap") {
     auto e = edge({6.5, nan, nan, 8.9, 9.0});
-    CHECK(stop_at_edge_jump(e, 1.0) == 5);  // 2.4 m over 3 bins
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 5);  // 2.4 m over 3 bins
     e = edge({6.5, nan, nan, 9.6, 9.7});
-    CHECK(stop_at_edge_jump(e, 1.0) == 3);  // 3.1 m over 3 bins
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 3);  // 3.1 m over 3 bins
   }
   SECTION("leading empty bins") {
     auto e = edge({nan, nan, 6.5, 6.5});
-    CHECK(stop_at_edge_jump(e, 1.0) == 4);
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 4);
+  }
+  SECTION("a wall bending away follows its trend, however steep") {
+    // A bend's outer wall 30 m into a 60 m radius: 1.2-2.2 m per 3 m bin, more than
+    // the prototype's 1 m from the last point, under 1 m from the trend.
+    auto e = edge({-6.5, -6.2, -5.3, -3.9, -2.1, 0.1});
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 6);
+  }
+  SECTION("the far wall behind a bend's inner wall is off any trend") {
+    auto e = edge({6.5, 7.0, 7.9, 9.2, -4.0, -3.0});
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 4);
+  }
+  SECTION("two points close in x give no trend") {
+    // Extremes 4 cm apart in x and 0.1 m in y: a slope of 2.5, noise; the next
+    // point is measured against the trend from a point a bin step back.
+    std::vector<EdgePoint> e = {{true, 0.0, 6.5, 0.0}, {true, 2.96, 6.5, 0.0},
+                                {true, 3.00, 6.6, 0.0}, {true, 6.0, 6.55, 0.0}};
+    CHECK(stop_at_edge_jump(e, 1.0, 3.0) == 4);
   }
 }
 
@@ -158,14 +175,22 @@ TEST_CASE("occlusion in a bend stops the hidden wall", "[binning]") {
     assign_walls(bins, a.cross_section.centre_y_m, a.cross_section.radius_m);
     apply_edge_continuity(bins, params.edge_max_jump_m);
     // The inner wall disappears behind itself past its tangent point (about
-    // sqrt(2 rho R) = 44 m ahead); its edge stops there. The outer wall stays in view.
-    const std::size_t inner = left ? bins.left_stop_bin : bins.right_stop_bin;
-    const std::size_t outer = left ? bins.right_stop_bin : bins.left_stop_bin;
-    INFO((left ? "left" : "right") << " bend: inner stop " << inner << ", outer stop " << outer);
-    CHECK(inner < bins.size());
+    // sqrt(2 rho R) = 44 m ahead); its edge ends there (the bins beyond show the
+    // outer wall only). The outer wall stays in view, its edge continuous to the
+    // horizon (the trend rule: its slope times the step nears 1 m there).
+    auto last_valid = [](const std::vector<EdgePoint>& edge) {
+      std::size_t last = 0;
+      for (std::size_t j = 0; j < edge.size(); ++j)
+        if (edge[j].valid) last = j;
+      return last;
+    };
+    const std::size_t inner = last_valid(left ? bins.left : bins.right);
+    const std::size_t outer = last_valid(left ? bins.right : bins.left);
+    INFO((left ? "left" : "right") << " bend: inner ends " << inner << ", outer ends " << outer);
     CHECK(bins.bin_centre_x_m(inner) > 30.0);
     CHECK(bins.bin_centre_x_m(inner) < 50.0);
-    CHECK(outer > inner);
+    CHECK(outer == bins.size() - 1);
+    CHECK((left ? bins.right_stop_bin : bins.left_stop_bin) == bins.size());
   }
 }
 

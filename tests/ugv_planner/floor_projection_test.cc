@@ -250,6 +250,29 @@ TEST_CASE("people standing on the path do not lift the profile", "[floor]") {
   CHECK(at_person.z_m == Approx(-kSensorHeightM).margin(0.04));
 }
 
+TEST_CASE("a person where the floor is out of view is not floor", "[floor]") {
+  // A person 2.6 m ahead, on the path, where the beams do not reach the floor (a
+  // level OS1-64 1.2 m up first sees it 4 m ahead): the bucket holds only the
+  // person's side, whose lowest layer sits above the floor. Taken as floor, it
+  // tilted the profile's start 0.2-0.7 m up in the closed loop.
+  test::TunnelScanSpec spec;
+  spec.people.push_back({2.6, 0.1});
+  std::vector<Eigen::Vector2d> path;
+  for (double x = 0.0; x <= 48.0; x += 3.0) path.emplace_back(x, 0.0);
+  const FloorProfile profile = project(test::make_tunnel_scan(spec).view(), path);
+  REQUIRE(profile.has_profile());
+  const FloorStation& at_person = station_near(profile, 2.5);
+  CHECK(at_person.floor_points > 0);  // its lowest layer ...
+  CHECK_FALSE(at_person.observed);    // ... holds a small part of the bucket: not floor
+  CHECK(profile.stations.front().z_m == Approx(-kSensorHeightM).margin(0.05));
+  // Counted as floor (no fraction required), the person lifts the profile's start.
+  FloorProjectionParams any_layer;
+  any_layer.min_floor_layer_fraction = 0.0;
+  const FloorProfile lifted = project(test::make_tunnel_scan(spec).view(), path, any_layer);
+  REQUIRE(lifted.has_profile());
+  CHECK(lifted.stations.front().z_m > -kSensorHeightM + 0.1);
+}
+
 TEST_CASE("too little floor along the path is a status, not a guess", "[floor]") {
   SECTION("no floor return near the path") {
     test::TunnelScanSpec spec;

@@ -39,12 +39,14 @@ PathError error_of(const TunnelScanSpec& spec, const TunnelScan& scan, const Ugv
 
 // The path as the geometry of stages 1-8 gives it, to compare with the ray
 // caster's truth: no pose correction (it bends the near path towards the
-// vehicle's heading on purpose) and no pruning (one point per bin). Stage 9's
-// own effect is tested at the end of this file and in pose_correction_test.cc.
+// vehicle's heading, and moves its start onto an off-centre vehicle, on purpose)
+// and no pruning (one point per bin). Stage 9's own effect is tested at the end of
+// this file, in pose_correction_test.cc and vehicle_entry_test.cc.
 UgvPlannerParams geometric_params() {
   UgvPlannerParams params;
   params.pose_correction.yaw_shrink = 0.0;
   params.pose_correction.roll_shrink = 0.0;
+  params.pose_correction.lateral_shrink = 0.0;
   params.path_pruning.collinear_tolerance_m = 0.0;
   return params;
 }
@@ -145,10 +147,52 @@ TEST_CASE("a bend starting 15 m ahead, tighter (100 m)", "[planner]") {
   const UgvPlan p = plan_on(scan);
   REQUIRE(p.status == PlanStatus::ok);
   CHECK(p.shape == SegmentShape::curved);
-  // One quadratic per wall across the straight-to-arc junction: close near the
-  // vehicle, within a metre at 50 m (the outer wall stops at the 1 m jump rule).
-  CHECK(error_of(spec, scan, p, 30.0).lateral_m < 0.35);
-  CHECK(error_of(spec, scan, p).lateral_m < 0.8);
+  // Across the straight-to-arc junction: the walls bridged along their own shape,
+  // the outer one followed by its trend, the centreline paired across the tunnel.
+  CHECK(error_of(spec, scan, p, 30.0).lateral_m < 0.1);
+  CHECK(error_of(spec, scan, p).lateral_m < 0.3);
+}
+
+TEST_CASE("a straight-to-arc transition into a 60 m bend: the path on the centreline",
+          "[planner]") {
+  // The closed loop's left and right turns: 20 m of straight, then a 60 m arc, whose
+  // walls turn by 0.5 rad within the horizon. The quadratic per wall, the 1 m jump
+  // rule against the last point and the midpoint at equal x put the path 2.1-2.4 m
+  // off the centreline 48 m ahead; the outer wall was taken for an obstacle.
+  for (const bool left : {true, false}) {
+    TunnelScanSpec spec;
+    spec.curve_radius_m = 60.0;
+    spec.curve_start_x_m = 20.0;
+    spec.curve_left = left;
+    spec.range_noise_m = 0.02;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO((left ? "left: " : "right: ") << p.reason);
+    REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+    CHECK(p.shape == SegmentShape::curved);
+    CHECK(p.obstacle_points == 0);
+    CHECK(p.path_m.back().x() > 40.0);
+    CHECK(error_of(spec, scan, p).lateral_m < 0.35);
+    CHECK_THAT(p.reason, !Catch::Contains("boundary inferred"));
+  }
+}
+
+TEST_CASE("inside a 60 m bend, off-centre and turned: no boundary inferred, on the centreline",
+          "[planner]") {
+  for (const double offset : {-0.8, 0.8}) {
+    TunnelScanSpec spec;
+    spec.curve_radius_m = 60.0;
+    spec.curve_start_x_m = -10.0;
+    spec.lateral_offset_m = offset;
+    spec.roll_rad = std::asin(offset / spec.radius_m);
+    spec.yaw_rad = -0.1 * offset;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO("offset " << offset << ": " << p.reason);
+    REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+    CHECK(p.obstacle_points == 0);
+    CHECK(error_of(spec, scan, p, 40.0).lateral_m < 0.3);
+  }
 }
 
 TEST_CASE("holes in the floor, noise and dropouts, a blind spot, a flat floor", "[planner]") {
@@ -289,6 +333,115 @@ TEST_CASE("people in the corridor are passed at W_v/2 + M_s or more (stage 8)", 
   }
 }
 
+TEST_CASE("a person on the axis is passed on the side the vehicle is on", "[planner]") {
+  // Eq. (19) is symmetric for an obstacle on the axis: which side won flipped from
+  // frame to frame in the closed loop, and the vehicle crawled.
+  for (const double offset : {-0.4, 0.4}) {
+    TunnelScanSpec spec;
+    spec.people = {{12.0, 0.0}};
+    spec.lateral_offset_m = offset;
+    spec.roll_rad = std::asin(offset / spec.radius_m);
+    const TunnelScan scan = make_tunnel_scan(spec);
+    const UgvPlan p = plan_on(scan);
+    INFO("offset " << offset << ": " << p.reason);
+    REQUIRE(p.status == PlanStatus::ok);
+    REQUIRE(p.avoided.size() == 1);
+    CHECK(p.avoided.front().side == (offset > 0.0 ? 1 : -1));
+    CHECK(p.avoided.front().y_best_m * offset > 0.0);
+  }
+}
+
+TEST_CASE("beside a person, off the axis on the curved floor: not blocked", "[planner]") {
+  // The vehicle 1.3 m right of the axis, rolled on the invert, passing a person at
+  // +0.5 m 2.6 m ahead: the floor beside the vehicle is out of view, and the person's
+  // lowest returns were taken for it, which put stage 8's floor 0.2-0.7 m high and
+  // made the floor across the tunnel an obstacle ("blocked", the closed loop's stop
+  // 2 m before the person).
+  TunnelScanSpec spec;
+  spec.people = {{2.6, 1.8}};  // world y: the LiDAR stands at y = -1.3 from the axis
+  spec.lateral_offset_m = -1.3;
+  spec.roll_rad = std::asin(-1.3 / spec.radius_m);
+  spec.range_noise_m = 0.015;
+  const TunnelScan scan = make_tunnel_scan(spec);
+  for (const UgvPlannerParams& params : {geometric_params(), UgvPlannerParams{}}) {
+    const UgvPlan p = plan_on(scan, params);
+    INFO(p.reason);
+    REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+    CHECK(clearance_to_people_m(spec, scan, p) >= 0.9 - 0.02);
+  }
+}
+
+TEST_CASE("an off-centre vehicle: the path starts on it and joins the axis", "[planner]") {
+  TunnelScanSpec spec;
+  spec.lateral_offset_m = 1.3;
+  spec.roll_rad = std::asin(1.3 / spec.radius_m);
+  const TunnelScan scan = make_tunnel_scan(spec);
+  const UgvPlan p = plan_on(scan, UgvPlannerParams{});
+  REQUIRE(p.status == PlanStatus::ok);
+  CHECK(p.vehicle_entry_m == Approx(1.3).margin(0.05));
+  REQUIRE(p.path_m.size() >= 2);
+  // At the LiDAR (in the aligned frame: the rolled LiDAR's own y is tilted).
+  const Eigen::Vector3d start = p.aligned_from_lidar * p.path_m.front();
+  CHECK(std::abs(start.y()) < 0.05);
+  CHECK(std::abs(start.x()) < 0.05);
+  // On the axis (1.3 m right of the LiDAR) from 1.5 * 1.3 / tan(0.2) = 9.6 m on.
+  for (const Eigen::Vector3d& point : p.path_m) {
+    const double lateral = test::lateral_offset_from_axis_m(spec, scan.world_from_lidar * point);
+    if (point.x() > 10.0) CHECK(std::abs(lateral) < 0.05);
+  }
+  // The centreline output stays on the axis.
+  REQUIRE(!p.centreline_m.empty());
+  for (const Eigen::Vector3d& point : p.centreline_m) {
+    CHECK(std::abs(test::lateral_offset_from_axis_m(spec, scan.world_from_lidar * point)) < 0.05);
+  }
+}
+
+TEST_CASE("a gate's face in the wall crop: the opening is driven through", "[planner]") {
+  // The field site's entrance: a 1.5 m thick gate with a 5 x 4.5 m opening whose
+  // face is 1.7 m ahead, then the LiDAR inside the opening: the crop's circle fit
+  // was 0.36 m RMS off and the plan stopped on every frame.
+  for (const double gate_x : {2.45, 0.45, -1.5}) {
+    TunnelScanSpec spec;
+    spec.gates.push_back({gate_x, 1.5, 5.0, 4.5});
+    spec.range_noise_m = 0.015;
+    const TunnelScan scan = make_tunnel_scan(spec);
+    UgvPlannerParams params;
+    params.attitude.tunnel_diameter_m = 13.0;
+    const UgvPlan p = plan_on(scan, params);
+    INFO("gate at " << gate_x << ": " << p.reason);
+    REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+    CHECK(p.path_m.back().x() > 10.0);
+    for (const Eigen::Vector3d& point : p.path_m) CHECK(std::abs(point.y()) < 2.5 - 0.9 + 0.05);
+    CHECK(std::abs(p.yaw_rad) < 0.005);
+  }
+}
+
+TEST_CASE("the centreline output: P_fit before avoidance, empty with the path", "[planner]") {
+  TunnelScanSpec spec;
+  spec.people = {{12.0, 0.0}};
+  const TunnelScan scan = make_tunnel_scan(spec);
+  const UgvPlan p = plan_on(scan, UgvPlannerParams{});
+  INFO(p.reason);
+  // degraded is allowed: the person hides the floor behind it (bridged far).
+  REQUIRE((p.status == PlanStatus::ok || p.status == PlanStatus::degraded));
+  REQUIRE(p.avoided.size() == 1);
+  REQUIRE(p.centreline_m.size() >= 10);
+  double path_off = 0.0;
+  for (const Eigen::Vector3d& point : p.path_m) path_off = std::max(path_off, std::abs(point.y()));
+  CHECK(path_off > 0.9);  // the path passes the person
+  for (const Eigen::Vector3d& point : p.centreline_m) {
+    CHECK(std::abs(point.y()) < 0.05);  // the centreline does not
+    CHECK(point.z() == Approx(-1.2).margin(0.05));  // on the floor
+  }
+  for (std::size_t i = 1; i < p.centreline_m.size(); ++i)
+    CHECK(p.centreline_m[i].x() > p.centreline_m[i - 1].x());
+  TunnelScanSpec row;
+  for (const double y : {-2.4, -1.2, 0.0, 1.2, 2.4}) row.people.push_back({12.0, y});
+  const UgvPlan blocked = plan_on(make_tunnel_scan(row));
+  CHECK(blocked.status == PlanStatus::stopped);
+  CHECK(blocked.centreline_m.empty());
+}
+
 TEST_CASE("a row of people with no gap wide enough stops the plan (stage 8 infeasible)",
           "[planner]") {
   TunnelScanSpec spec;
@@ -370,7 +523,9 @@ TEST_CASE("stage 9 with its defaults: the straight path pruned, the yawed start 
     const double n_t = static_cast<double>(bent.pose_transition_points);
     CHECK(heading(exact) == Approx(-0.2).margin(0.02));
     CHECK(heading(bent) - heading(exact) == Approx(0.06 * (1.0 - 1.0 / n_t)).margin(0.005));
-    CHECK((bent.path_m.front() - exact.path_m.front()).norm() < 1e-9);
+    // The start stays where planned (on the axis, where the centred LiDAR is: the
+    // vehicle entry moves it by the estimate's sub-micrometre offset only).
+    CHECK((bent.path_m.front() - exact.path_m.front()).norm() < 1e-6);
     for (std::size_t i = bent.pose_transition_points; i < bent.path_m.size(); ++i) {
       CHECK((bent.path_m[i] - exact.path_m[i]).norm() < 1e-9);
     }

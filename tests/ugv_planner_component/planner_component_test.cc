@@ -29,8 +29,10 @@ std::string deployment_yaml(int domain_id, const std::string& planner_params) {
          "      - name: planner\n"
          "        type: ugv/flisp_planner\n"
          "        params: " + planner_params + "\n"
-         "        remap: {cloud: lidar/points, imu: imu/data, path: ugv/path, status: ugv/status}\n"
-         "      - {name: sink, type: test/planner_sink, remap: {path: ugv/path, status: ugv/status}}\n";
+         "        remap: {cloud: lidar/points, imu: imu/data, path: ugv/path,\n"
+         "                centreline: ugv/centreline, status: ugv/status}\n"
+         "      - {name: sink, type: test/planner_sink,\n"
+         "         remap: {path: ugv/path, centreline: ugv/centreline, status: ugv/status}}\n";
 }
 
 // The process of deployment_yaml(), started; stopped when it goes out of scope.
@@ -96,6 +98,20 @@ TEST_CASE("a straight tunnel gives a 50 m path along x with the cloud's stamp an
   REQUIRE(harness().wait_for(1000.0));
 
   check_straight_path(*harness().path_at(1000.0), 1000.0);
+
+  // The centreline: same header, same frame, one pose per bin on the axis.
+  const msg::Path centreline = *harness().centreline_at(1000.0);
+  const msg::Path path = *harness().path_at(1000.0);
+  CHECK(centreline.status() == msg::PATH_VALID);
+  CHECK(centreline.header().frame_id() == path.header().frame_id());
+  CHECK(centreline.header().stamp().sec() == path.header().stamp().sec());
+  CHECK(centreline.header().stamp().nanosec() == path.header().stamp().nanosec());
+  CHECK(centreline.poses().size() == 17);  // not pruned
+  for (const msg::PoseStamped& pose : centreline.poses()) {
+    CHECK(pose.header().frame_id() == "os_lidar");
+    CHECK(std::abs(pose.pose().position().y()) < 0.05);
+    CHECK(pose.pose().position().z() == Approx(-1.2).margin(0.1));
+  }
 
   const msg::PlannerStatus status = *harness().status_at(1000.0);
   INFO("status reason: " << status.reason());
@@ -267,6 +283,10 @@ TEST_CASE("a cloud with no tunnel in view: stopped, and an empty blocked path",
   CHECK(path.poses().empty());
   CHECK(path.reason() == status.reason());
   CHECK(path.header().frame_id() == "os_lidar");
+  const msg::Path centreline = *harness().centreline_at(1000.0);
+  CHECK(centreline.status() == msg::PATH_BLOCKED);
+  CHECK(centreline.poses().empty());
+  CHECK(centreline.header().frame_id() == "os_lidar");
 
   // A cloud without a z field: invalid input, and the component keeps going.
   msg::PointCloud broken = to_cloud(straight_scan(), 1001.0);
@@ -282,6 +302,39 @@ TEST_CASE("a cloud with no tunnel in view: stopped, and an empty blocked path",
   CHECK_THAT(harness().status_at(1001.0)->reason(), Catch::Contains("no 'z' field"));
   CHECK(harness().path_at(1001.0)->status() == msg::PATH_INVALID);
   CHECK(harness().status_at(1002.0)->state() == msg::PLANNER_OK);
+}
+
+TEST_CASE("a braking vehicle's accelerometer: gravity from the filter", "[planner_component]") {
+  // 2 s level at rest, then 0.6 s of braking at 1.5 m/s^2 (the follower slowing for a
+  // bend): the specific force tilts by 0.15 rad, which levelled the scan wrongly and,
+  // in bends, made the floor ahead an obstacle. The gravity the planner used shows in
+  // the path's poses, whose z axis is its up: with the filter
+  // (imu_filter.time_constant_s 5 s) it moves by a tenth of the tilt.
+  const TunnelScan& scan = straight_scan();
+  const Eigen::Vector3d level = scan.specific_force_mps2();
+  const Eigen::Vector3d braking = level + Eigen::Vector3d(-1.5, 0.0, 0.0);
+  auto tilt_of = [](const msg::Path& path) {
+    const auto& q = path.poses().front().pose().orientation();
+    const Eigen::Vector3d up = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()) * Eigen::Vector3d::UnitZ();
+    return std::acos(std::clamp(up.z(), -1.0, 1.0));
+  };
+  for (const bool filtered : {true, false}) {
+    Running running(filtered ? 124 : 125, filtered ? "{}" : "{imu_filter: {time_constant_s: 0}}");
+    double t = 1000.0;
+    for (int i = 0; i < 200; ++i, t += 0.01) harness().send(imu_at(t, level));
+    for (int i = 0; i < 60; ++i, t += 0.01) harness().send(imu_at(t, braking));
+    harness().send(to_cloud(scan, t - 0.005));
+    harness().send(imu_at(t, braking));
+    REQUIRE(harness().wait_for(t - 0.005));
+    const msg::Path path = *harness().path_at(t - 0.005);
+    INFO((filtered ? "filtered: " : "raw: ") << path.reason());
+    REQUIRE(path.poses().size() >= 2);
+    if (filtered) {
+      CHECK(tilt_of(path) < 0.03);
+    } else {
+      CHECK(tilt_of(path) == Approx(std::atan(1.5 / level.norm())).margin(0.01));
+    }
+  }
 }
 
 std::string load_error(const std::string& planner_params) {

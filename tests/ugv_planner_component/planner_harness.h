@@ -1,6 +1,7 @@
 // Test harness of ugv/flisp_planner: tunnel scans as flisp::msg::PointCloud in
 // any layout, IMU messages, and two test components, a feeder that publishes
-// what a test queues and a sink that keeps the planner's paths and statuses.
+// what a test queues and a sink that keeps the planner's paths, centrelines and
+// statuses.
 // Each executable that includes this registers the two components once
 // (FLISP_PLANNER_HARNESS_COMPONENTS in exactly one .cc).
 #pragma once
@@ -128,12 +129,14 @@ struct Harness {
   std::mutex mutex;
   std::deque<std::variant<msg::PointCloud, msg::Imu>> outbox;
   std::vector<core::MessagePtr<msg::Path>> paths;
+  std::vector<core::MessagePtr<msg::Path>> centrelines;
   std::vector<core::MessagePtr<msg::PlannerStatus>> statuses;
 
   void reset() {
     std::lock_guard<std::mutex> lock(mutex);
     outbox.clear();
     paths.clear();
+    centrelines.clear();
     statuses.clear();
   }
   void send(msg::PointCloud cloud) {
@@ -160,6 +163,10 @@ struct Harness {
     std::lock_guard<std::mutex> lock(mutex);
     return find(paths, ns(stamp));
   }
+  std::optional<msg::Path> centreline_at(Seconds stamp) {
+    std::lock_guard<std::mutex> lock(mutex);
+    return find(centrelines, ns(stamp));
+  }
   std::optional<msg::PlannerStatus> status_at(Seconds stamp) {
     std::lock_guard<std::mutex> lock(mutex);
     return find(statuses, ns(stamp));
@@ -173,9 +180,10 @@ struct Harness {
     }
     return std::nullopt;
   }
-  /// Waits until both the path and the status stamped `stamp` have arrived.
+  /// Waits until the path, the centreline and the status stamped `stamp` have arrived.
   bool wait_for(Seconds stamp, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
-    return flisp::test::wait_until([&] { return path_at(stamp) && status_at(stamp); }, timeout);
+    return flisp::test::wait_until(
+        [&] { return path_at(stamp) && centreline_at(stamp) && status_at(stamp); }, timeout);
   }
 };
 
@@ -213,7 +221,7 @@ class PlannerFeeder : public core::Component {
   core::Output<msg::Imu> imu_;
 };
 
-/// Keeps every path and status.
+/// Keeps every path, centreline and status.
 class PlannerSink : public core::Component {
  public:
   explicit PlannerSink(core::ComponentContext& context) : Component(context) {
@@ -224,6 +232,13 @@ class PlannerSink : public core::Component {
         [](const core::MessagePtr<msg::Path>& path) {
           std::lock_guard<std::mutex> lock(harness().mutex);
           harness().paths.push_back(path);
+        },
+        queue);
+    declare_input<msg::Path>(
+        "centreline",
+        [](const core::MessagePtr<msg::Path>& centreline) {
+          std::lock_guard<std::mutex> lock(harness().mutex);
+          harness().centrelines.push_back(centreline);
         },
         queue);
     declare_input<msg::PlannerStatus>(
@@ -243,5 +258,5 @@ class PlannerSink : public core::Component {
 FLISP_REGISTER_COMPONENT("test/planner_feeder", flisp::ugv::test::PlannerFeeder,
                          "publishes the clouds and IMU samples a test queues")
 FLISP_REGISTER_COMPONENT("test/planner_sink", flisp::ugv::test::PlannerSink,
-                         "keeps the planner's paths and statuses")
+                         "keeps the planner's paths, centrelines and statuses")
 #endif

@@ -1,9 +1,10 @@
 // ugv/flisp_planner: the FLISP UGV planner (components/ugv_planner) as a
 // component. Each LiDAR cloud is paired with the IMU sample nearest in stamp
 // (within max_skew_s); the pair is planned on, and every planned frame gives one
-// path and one status. When no pair has been planned for stale_input_timeout_s,
-// a timer publishes a stale-input status and an empty invalid path instead, so
-// the vehicle stops rather than follow an old path. docs/components/ugv_planner.md.
+// path, one centreline (the tunnel's, before obstacle avoidance) and one status.
+// When no pair has been planned for stale_input_timeout_s, a timer publishes a
+// stale-input status and an empty invalid path and centreline instead, so the
+// vehicle stops rather than follow an old path. docs/components/ugv_planner.md.
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -17,6 +18,7 @@
 #include "components/ugv_planner/component/cloud_adapter.h"
 #include "components/ugv_planner/component/plan_messages.h"
 #include "components/ugv_planner/config/ugv_planner_config.h"
+#include "components/ugv_planner/gravity_filter.h"
 #include "components/ugv_planner/ugv_planner.h"
 #include "core/component.h"
 #include "core/component_registry.h"
@@ -34,6 +36,7 @@ struct FlispPlannerParams {
   double imu_roll_rad = 0.0;
   double imu_pitch_rad = 0.0;
   double imu_yaw_rad = 0.0;
+  GravityFilterParams imu_filter;
   UgvPlannerParams planner;
 
   void declare(core::ParameterDeclaration& d) {
@@ -56,9 +59,22 @@ struct FlispPlannerParams {
         .range(-3.1416, 3.1416);
     d.field("lidar_from_imu.yaw_rad", imu_yaw_rad, "IMU mounting: yaw, as roll_rad [rad]")
         .range(-3.1416, 3.1416);
+    d.field("imu_filter.time_constant_s", imu_filter.time_constant_s,
+            "gravity from the IMU: the accelerometer corrects the gyro-carried up direction "
+            "with this time constant; 0: each sample's specific force as it is [s]")
+        .range(0.0, 1000.0);
+    d.field("imu_filter.bias_time_constant_s", imu_filter.bias_time_constant_s,
+            "gravity from the IMU: the gyro bias estimate's time constant [s]")
+        .range(0.001, 1e6);
+    d.field("imu_filter.max_gap_s", imu_filter.max_gap_s,
+            "gravity from the IMU: a longer gap between samples restarts the filter [s]")
+        .range(0.001, 60.0);
     declare_ugv_planner_params(d, planner);
   }
-  std::string validate() const { return planner.validate(); }
+  std::string validate() const {
+    const std::string filter = imu_filter.validate();
+    return filter.empty() ? planner.validate() : filter;
+  }
 
   Eigen::Matrix3d lidar_from_imu() const {
     return (Eigen::AngleAxisd(imu_yaw_rad, Eigen::Vector3d::UnitZ()) *
@@ -85,21 +101,31 @@ class FlispPlannerComponent : public core::Component {
       : Component(context),
         params_(declare_parameters<FlispPlannerParams>()),
         lidar_from_imu_(params_.lidar_from_imu()),
+        gravity_(params_.imu_filter),
         planner_(params_.planner) {
     path_out_ = declare_output<msg::Path>("path", kPathQoS);
+    centreline_out_ = declare_output<msg::Path>("centreline", kPathQoS);
     status_out_ = declare_output<msg::PlannerStatus>("status", kStatusQoS);
-    sync_ = declare_synchronized_inputs<msg::PointCloud, msg::Imu>(
-        "cloud", "imu", params_.max_skew_s,
+    // The pairing of declare_synchronized_inputs, with each IMU sample's specific
+    // force replaced by the gravity filter's before it is paired.
+    sync_ = std::make_shared<core::NearestStampSync<msg::PointCloud, msg::Imu>>(
+        core::seconds_to_ns(params_.max_skew_s), kSecondaryQoS.depth, kCloudQoS.depth,
         [this](const core::MessagePtr<msg::PointCloud>& cloud,
-               const core::MessagePtr<msg::Imu>& imu) { on_pair(*cloud, *imu); },
+               const core::MessagePtr<msg::Imu>& imu) { on_pair(*cloud, *imu); });
+    declare_input<msg::PointCloud>(
+        "cloud", [this](const core::MessagePtr<msg::PointCloud>& m) { sync_->add_primary(m); },
         kCloudQoS);
+    declare_input<msg::Imu>(
+        "imu", [this](const core::MessagePtr<msg::Imu>& m) { sync_->add_secondary(filtered(*m)); },
+        kSecondaryQoS);
     declare_timer("stale_check", params_.stale_publish_period_s, [this] { check_stale(); });
   }
 
   void start() override {
     log().info(core::cat("planning on clouds paired with IMU samples within ",
                          params_.max_skew_s, " s; stale after ", params_.stale_input_timeout_s,
-                         " s without a pair"));
+                         " s without a pair; gravity filtered with a ",
+                         params_.imu_filter.time_constant_s, " s time constant"));
   }
 
  private:
@@ -142,8 +168,25 @@ class FlispPlannerComponent : public core::Component {
     timings.insert(timings.end(), plan.timings.begin(), plan.timings.end());
     const msg::PlannerState state = planner_state_of(plan.status);
     path_out_.publish(make_path(plan, header, specific_force));
+    centreline_out_.publish(make_centreline(plan, header, specific_force));
     status_out_.publish(make_status(header, state, plan.reason, seconds_since(started), timings));
     note_state(state, plan.reason);
+  }
+
+  // The sample with its specific force replaced by the gravity filter's estimate
+  // (gravity_filter.h): roll and pitch from a braking vehicle's accelerometer would
+  // be off by a/g.
+  core::MessagePtr<msg::Imu> filtered(const msg::Imu& imu) {
+    const auto& f = imu.linear_acceleration();
+    const auto& w = imu.angular_velocity();
+    gravity_.update(core::ns_to_seconds(core::stamp_of(imu)), Eigen::Vector3d(f.x(), f.y(), f.z()),
+                    Eigen::Vector3d(w.x(), w.y(), w.z()));
+    auto out = std::make_shared<msg::Imu>(imu);
+    const Eigen::Vector3d g = gravity_.specific_force();
+    out->linear_acceleration().x(g.x());
+    out->linear_acceleration().y(g.y());
+    out->linear_acceleration().z(g.z());
+    return out;
   }
 
   // The planner keeps state across frames (the step-loss stop): it forgets it when
@@ -167,6 +210,7 @@ class FlispPlannerComponent : public core::Component {
                             const std::string& reason, double total_s,
                             const StageTimings& timings) {
     path_out_.publish(make_empty_path(header, path_status_of(state), reason));
+    centreline_out_.publish(make_empty_path(header, path_status_of(state), reason));
     status_out_.publish(make_status(header, state, reason, total_s, timings));
     note_state(state, reason);
   }
@@ -216,9 +260,11 @@ class FlispPlannerComponent : public core::Component {
 
   FlispPlannerParams params_;
   Eigen::Matrix3d lidar_from_imu_;
+  GravityFilter gravity_;
   UgvPlanner planner_;
   CloudAdapter adapter_;
   core::Output<msg::Path> path_out_;
+  core::Output<msg::Path> centreline_out_;
   core::Output<msg::PlannerStatus> status_out_;
   std::shared_ptr<core::NearestStampSync<msg::PointCloud, msg::Imu>> sync_;
   std::optional<core::TimeNs> last_pair_ns_;
@@ -233,4 +279,4 @@ class FlispPlannerComponent : public core::Component {
 
 FLISP_REGISTER_COMPONENT("ugv/flisp_planner", flisp::ugv::FlispPlannerComponent,
                          "FLISP UGV planner: LiDAR cloud + IMU (approximate-time pairs) -> path "
-                         "along the tunnel floor and planner status")
+                         "along the tunnel floor, the tunnel's centreline and planner status")

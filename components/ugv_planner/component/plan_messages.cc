@@ -97,26 +97,43 @@ msg::Path make_empty_path(const msg::Header& header, msg::PathStatus status,
   return path;
 }
 
-msg::Path make_path(const UgvPlan& plan, const msg::Header& header, const Eigen::Vector3d& up) {
-  msg::Path path =
-      make_empty_path(header, path_status_of(plan.status),
-                      plan.status == PlanStatus::ok ? std::string() : plan.reason);
-  const std::vector<Eigen::Quaterniond> headings = level_headings(plan.path_m, up);
+namespace {
+
+// `points` as poses with level headings about `up`, each with the path's header.
+msg::Path path_of(const std::vector<Eigen::Vector3d>& points, msg::PathStatus status,
+                  const std::string& reason, const msg::Header& header, const Eigen::Vector3d& up) {
+  msg::Path path = make_empty_path(header, status, reason);
+  const std::vector<Eigen::Quaterniond> headings = level_headings(points, up);
   msg::Header pose_header = header;
   pose_header.seq(0);
-  path.poses().resize(plan.path_m.size());
-  for (std::size_t i = 0; i < plan.path_m.size(); ++i) {
+  path.poses().resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
     msg::PoseStamped& pose = path.poses()[i];
     pose.header(pose_header);
-    pose.pose().position().x(plan.path_m[i].x());
-    pose.pose().position().y(plan.path_m[i].y());
-    pose.pose().position().z(plan.path_m[i].z());
+    pose.pose().position().x(points[i].x());
+    pose.pose().position().y(points[i].y());
+    pose.pose().position().z(points[i].z());
     pose.pose().orientation().x(headings[i].x());
     pose.pose().orientation().y(headings[i].y());
     pose.pose().orientation().z(headings[i].z());
     pose.pose().orientation().w(headings[i].w());
   }
   return path;
+}
+
+std::string reason_of(const UgvPlan& plan) {
+  return plan.status == PlanStatus::ok ? std::string() : plan.reason;
+}
+
+}  // namespace
+
+msg::Path make_path(const UgvPlan& plan, const msg::Header& header, const Eigen::Vector3d& up) {
+  return path_of(plan.path_m, path_status_of(plan.status), reason_of(plan), header, up);
+}
+
+msg::Path make_centreline(const UgvPlan& plan, const msg::Header& header,
+                          const Eigen::Vector3d& up) {
+  return path_of(plan.centreline_m, path_status_of(plan.status), reason_of(plan), header, up);
 }
 
 msg::PlannerStatus make_status(const msg::Header& header, msg::PlannerState state,

@@ -38,6 +38,12 @@ std::vector<Eigen::Quaterniond> level_headings(const std::vector<Eigen::Vector3d
 /// reason from the plan (reason empty for ok).
 msg::Path make_path(const UgvPlan& plan, const msg::Header& header, const Eigen::Vector3d& up);
 
+/// The centreline message: as make_path(), with the plan's centreline_m (the
+/// tunnel's centreline on the floor before avoidance) as the poses; empty when the
+/// path is.
+msg::Path make_centreline(const UgvPlan& plan, const msg::Header& header,
+                          const Eigen::Vector3d& up);
+
 /// An empty path with `status` and `reason` (the vehicle stops rather than
 /// follow an older path).
 msg::Path make_empty_path(const msg::Header& header, msg::PathStatus status,

@@ -64,6 +64,13 @@ void declare_attitude(core::ParameterDeclaration& d, AttitudeParams& p) {
           "an estimated diameter above this is open space [m]");
   d.field("attitude.cross_section_max_rms_m", p.cross_section_max_rms_m,
           "largest RMS distance of wall points from the cross-section circle [m]");
+  d.field("attitude.cross_section_inlier_tolerance_m", p.cross_section_inlier_tolerance_m,
+          "robust cross-section fit (when the plain one fails): a wall point lies within this "
+          "of the circle [m]");
+  d.field("attitude.cross_section_min_inlier_fraction", p.cross_section_min_inlier_fraction,
+          "robust cross-section fit: the fraction of the wall crop that must lie on the circle");
+  d.field("attitude.cross_section_consensus_samples", p.cross_section_consensus_samples,
+          "robust cross-section fit: three-point candidate circles tried");
   d.field("attitude.diameter_mismatch_fraction", p.diameter_mismatch_fraction,
           "a configured diameter this far (fraction) from the walls' degrades the plan");
 }
@@ -94,6 +101,9 @@ void declare_fit(core::ParameterDeclaration& d, CurvatureFitParams& p) {
           "eq. (7): tau_curve, slope variance above which the tunnel is curved");
   d.field("fit.curve_degree", p.curve_degree, "eq. (8): polynomial degree for curves");
   d.field("fit.path_horizon_m", p.path_horizon_m, "the path reaches this far [m]");
+  d.field("fit.extrapolation_weight_length_m", p.extrapolation_weight_length_m,
+          "an edge point inferred d from its nearest measured one weighs exp(-(d / this)^2) in the "
+          "centreline [m]");
   d.field("fit.edge_separation_tolerance_fraction", p.edge_separation_tolerance_fraction,
           "edges whose separation is this far (fraction) from the diameter degrade the plan");
 }
@@ -123,6 +133,9 @@ void declare_floor_projection(core::ParameterDeclaration& d, FloorProjectionPara
           "candidates within this above that bottom form the floor layer [m]");
   d.field("floor_projection.min_points_per_station", p.min_points_per_station,
           "fewer floor-layer points: the station is unobserved");
+  d.field("floor_projection.min_floor_layer_fraction", p.min_floor_layer_fraction,
+          "a bucket whose floor layer holds less than this fraction of its candidates is "
+          "unobserved (the bottom of something standing where the floor is hidden)");
   d.field("floor_projection.smoothing_length_m", p.smoothing_length_m,
           "wavelength at which the profile smoother halves the amplitude [m]");
   d.field("floor_projection.smoothing_length_per_range", p.smoothing_length_per_range,
@@ -210,6 +223,11 @@ void declare_avoidance(core::ParameterDeclaration& d, LateralAvoidanceParams& p)
 void declare_pose_correction(core::ParameterDeclaration& d, PoseCorrectionParams& p) {
   d.field("pose_correction.yaw_shrink", p.yaw_shrink, "eq. (21): f_shrink for the yaw");
   d.field("pose_correction.roll_shrink", p.roll_shrink, "eq. (21): f_shrink for the roll");
+  d.field("pose_correction.lateral_shrink", p.lateral_shrink,
+          "fraction of the vehicle's offset from the path's start by which the start is "
+          "moved onto the vehicle (0: the paper's start on the centreline)");
+  d.field("pose_correction.entry_max_heading_rad", p.entry_max_heading_rad,
+          "the steepest heading of that entry against the path [rad]");
 }
 
 void declare_path_pruning(core::ParameterDeclaration& d, PathPruningParams& p) {
