@@ -244,7 +244,8 @@ int plan_command(const Args& args) {
   // the specific force (a zero force is refused by the UGV planner: no path, the UAV holds).
   const Eigen::Vector3d up = force.norm() > 0.0 ? Eigen::Vector3d(force.normalized())
                                                 : Eigen::Vector3d::UnitZ();
-  const uav::UavPlan uav_plan = uav::plan(plan.path_m, frame.view(), up, uav_params);
+  const uav::UavPlan uav_plan =
+      uav::plan(plan.path_m, plan.centreline_m, frame.view(), up, uav_params);
   const std::string json = plan_json(plan, uav_plan,
                                      PlanInput{options.cloud, &frame, load_time.count(), force,
                                                options.params, options.uav_params});

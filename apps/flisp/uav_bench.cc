@@ -22,16 +22,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* kUsage =
-    "usage: flisp bench uav [--frames N]\n"
+    "usage: flisp bench uav [--frames N] [--no-centreline]\n"
     "  the FLISP UAV planner on one thread over simulated OS1-64 sweeps (64 x 1024) of six\n"
     "  worlds (straight, people, left turn, consecutive curves, sluice gate both ways), four\n"
-    "  stations each, with the UGV planner's path on each sweep (made before timing). Prints\n"
-    "  per-cycle median, p99 and max, the per-stage medians, per-scenario medians and\n"
-    "  statuses, and PASS/MISS for a median <= 0.1 ms.\n"
+    "  stations each, with the UGV planner's path and tunnel centreline on each sweep (made\n"
+    "  before timing). Prints per-cycle median, p99 and max, the per-stage medians,\n"
+    "  per-scenario medians and statuses, and PASS/MISS for a median <= 0.1 ms.\n"
     "options:\n"
-    "  --frames N    planning cycles measured, round robin over the sweeps (default 5000),\n"
-    "                after 200 warm-up cycles. World files from the working directory or\n"
-    "                $FLISP_SOURCE_DIR.\n";
+    "  --frames N       planning cycles measured, round robin over the sweeps (default 5000),\n"
+    "                   after 200 warm-up cycles. World files from the working directory or\n"
+    "                   $FLISP_SOURCE_DIR.\n"
+    "  --no-centreline  P_h from the UGV path (no centreline given), to compare with builds\n"
+    "                   that predate the centreline input\n";
 
 constexpr double kTargetMedianMs = 0.1;
 constexpr int kWarmupCycles = 200;
@@ -74,7 +76,7 @@ std::string fixed(double value, int digits) {
   return text.str();
 }
 
-int run(uint64_t frames) {
+int run(uint64_t frames, bool centreline) {
   std::vector<Sweep> sweeps;
   for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
     const Scenario& scenario = kScenarios[s];
@@ -86,16 +88,22 @@ int run(uint64_t frames) {
   }
   const uav::UavPlannerParams params;
   uav::UavPlanner planner(params);
+  const std::vector<Eigen::Vector3d> none;
   std::vector<double> total_ms;
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<std::string> stage_order;
   std::vector<std::vector<double>> scenario_ms(std::size(kScenarios));
   std::vector<std::map<std::string, int>> scenario_status(std::size(kScenarios));
+  // The two stages that dominate, per scenario.
+  std::vector<std::vector<double>> scenario_corridor_ms(std::size(kScenarios));
+  std::vector<std::vector<double>> scenario_optimise_ms(std::size(kScenarios));
   for (uint64_t i = 0; i < frames + kWarmupCycles; ++i) {
     const Sweep& sweep = sweeps[i % sweeps.size()];
     const ugv::CloudView view = sweep.frame.view();
     const auto start = Clock::now();
-    const uav::UavPlan plan = planner.plan(sweep.frame.ugv.path_m, view, Eigen::Vector3d::UnitZ());
+    const uav::UavPlan plan =
+        planner.plan(sweep.frame.ugv.path_m, centreline ? sweep.frame.ugv.centreline_m : none, view,
+                     Eigen::Vector3d::UnitZ());
     const double elapsed = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (i < kWarmupCycles) continue;
     total_ms.push_back(elapsed);
@@ -105,6 +113,8 @@ int run(uint64_t frames) {
       if (t.stage == "total") continue;
       if (!stage_ms.count(t.stage)) stage_order.push_back(t.stage);
       stage_ms[t.stage].push_back(t.duration_ms);
+      if (t.stage == "corridor") scenario_corridor_ms[sweep.scenario].push_back(t.duration_ms);
+      if (t.stage == "optimise") scenario_optimise_ms[sweep.scenario].push_back(t.duration_ms);
     }
   }
 
@@ -117,7 +127,8 @@ int run(uint64_t frames) {
             << sweeps.size() << " simulated OS1-64 sweeps (" << std::size(kScenarios)
             << " worlds x 4 stations), " << frames << " cycles on one thread after "
             << kWarmupCycles << " warm-up cycles; per cycle: uav::UavPlanner::plan() on the UGV "
-            << "planner's path and the sweep\n\n"
+            << "planner's path" << (centreline ? ", its centreline" : " (no centreline)")
+            << " and the sweep\n\n"
             << "| measure | median | p99 | max |\n|---|---|---|---|\n"
             << "| cycle | " << fixed(median, 4) << " ms | " << fixed(quantile(total_ms, 0.99), 4)
             << " ms | " << fixed(*std::max_element(total_ms.begin(), total_ms.end()), 4) << " ms |\n";
@@ -127,14 +138,17 @@ int run(uint64_t frames) {
               << fixed(quantile(v, 0.99), 4) << " ms | "
               << fixed(*std::max_element(v.begin(), v.end()), 4) << " ms |\n";
   }
-  std::cout << "\n| scenario | median | p99 | statuses |\n|---|---|---|---|\n";
+  std::cout << "\n| scenario | median | p99 | corridor median | optimise median | statuses |\n"
+            << "|---|---|---|---|---|---|\n";
   for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
     std::string statuses;
     for (const auto& [status, count] : scenario_status[s]) {
       statuses += (statuses.empty() ? "" : ", ") + status + " " + std::to_string(count);
     }
     std::cout << "| " << kScenarios[s].name << " | " << fixed(quantile(scenario_ms[s], 0.5), 4)
-              << " ms | " << fixed(quantile(scenario_ms[s], 0.99), 4) << " ms | " << statuses
+              << " ms | " << fixed(quantile(scenario_ms[s], 0.99), 4) << " ms | "
+              << fixed(quantile(scenario_corridor_ms[s], 0.5), 4) << " ms | "
+              << fixed(quantile(scenario_optimise_ms[s], 0.5), 4) << " ms | " << statuses
               << " |\n";
   }
   std::cout << "\n## Target\n\n| target | measured | |\n|---|---|---|\n"
@@ -149,10 +163,13 @@ int run(uint64_t frames) {
 
 int uav_bench(const Args& args) {
   uint64_t frames = 5000;
+  bool centreline = true;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::cout << kUsage;
       return kExitOk;
+    } else if (args[i] == "--no-centreline") {
+      centreline = false;
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
       const std::string& text = args[++i];
       if (!parse_number(text, 100'000'000, frames) || frames < 1) {
@@ -165,7 +182,7 @@ int uav_bench(const Args& args) {
     }
   }
   try {
-    return run(frames);
+    return run(frames, centreline);
   } catch (const std::exception& error) {
     std::cerr << "flisp bench uav: " << error.what() << "\n";
     return kExitFailure;

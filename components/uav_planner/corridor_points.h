@@ -3,7 +3,9 @@
 // lies in the band the UAV's corridor can reach and its cell of the path grid
 // (path_grid.h) is within reach of the path; it keeps the segment that cell names.
 // The later searches (gate, optimiser) then see hundreds of points rather than a
-// whole 65k-point scan (docs/uav_planner.md, "obstacle search").
+// whole 65k-point scan. The pass goes four points at a time (float_lanes.h) and
+// rejects most of them by height and by the path's chord box before any grid
+// lookup (docs/uav_planner.md, "obstacle search").
 #pragma once
 
 #include <cstddef>
@@ -66,6 +68,8 @@ double max_up_component(const ElevationRange& elevation, const Eigen::Vector3d& 
 /// down, about half of an OS1-64's. Rows with too few or disagreeing samples, and
 /// unorganized clouds, are read in full. `cull_rows = false` reads every row (the
 /// reference the tests compare with). Non-finite points are counted in the rows read.
+/// The kept points, their order and the count are those of testing the points one
+/// by one in row-major order, in the same float operations.
 CorridorScan gather_corridor_points(const ugv::CloudView& cloud, const PathGrid& grid,
                                     const Eigen::Vector3d& up, const CorridorReach& reach,
                                     std::vector<CorridorPoint>& out, bool cull_rows = true);

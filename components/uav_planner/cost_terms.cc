@@ -37,6 +37,25 @@ double height_cost(const Eigen::Vector3d& zeta, const Eigen::Vector3d& start,
   return dz * dz;
 }
 
+NeighbourTerms::NeighbourTerms(const Eigen::Vector3d& start, const Eigen::Vector3d& end,
+                               const Eigen::Vector3d& up)
+    : start_(start), end_(end), up_(up), start_to_end_(end - start),
+      length_sq_(start_to_end_.squaredNorm()), span_((start - end).norm()) {}
+
+double NeighbourTerms::smoothness(const Eigen::Vector3d& zeta) const {
+  // point_segment_distance(zeta, start, end) with ab and its squared length reused.
+  if (length_sq_ <= 0.0) return (zeta - start_).norm();
+  const double t = std::clamp((zeta - start_).dot(start_to_end_) / length_sq_, 0.0, 1.0);
+  return (start_ + t * start_to_end_ - zeta).norm();
+}
+
+double NeighbourTerms::progress(const Eigen::Vector3d& zeta) const {
+  if (span_ <= 0.0) return 0.0;
+  return (span_ - (zeta - end_).norm()) / span_;
+}
+
+double NeighbourTerms::height(const Eigen::Vector3d& zeta) const { return height_cost(zeta, start_, up_); }
+
 double total_cost(const CostTerms& terms, const OptimizerParams& weights) {
   return weights.alpha * terms.safety + weights.beta * terms.smoothness -
          weights.eta * terms.progress + weights.delta * terms.height;

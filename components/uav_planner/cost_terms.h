@@ -29,6 +29,21 @@ double progress_reward(const Eigen::Vector3d& zeta, const Eigen::Vector3d& start
 double height_cost(const Eigen::Vector3d& zeta, const Eigen::Vector3d& start,
                    const Eigen::Vector3d& up);
 
+/// Eq. (31)-(33) for the candidates of one waypoint, which share zeta_start and
+/// zeta_end: what depends on those alone (the start-end segment, its length) is
+/// computed once. Each method returns exactly what its free function above returns.
+class NeighbourTerms {
+ public:
+  NeighbourTerms(const Eigen::Vector3d& start, const Eigen::Vector3d& end, const Eigen::Vector3d& up);
+  double smoothness(const Eigen::Vector3d& zeta) const;  ///< smoothness_cost(zeta, start, end)
+  double progress(const Eigen::Vector3d& zeta) const;    ///< progress_reward(zeta, start, end)
+  double height(const Eigen::Vector3d& zeta) const;      ///< height_cost(zeta, start, up)
+
+ private:
+  Eigen::Vector3d start_, end_, up_, start_to_end_;
+  double length_sq_, span_;
+};
+
 /// The four terms of one candidate.
 struct CostTerms {
   double safety = 0.0;      ///< J1

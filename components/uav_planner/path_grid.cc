@@ -12,13 +12,15 @@ void PathGrid::build(const ReferencePaths& reference, double reach_m, double cel
   const std::vector<ReferencePoint>& ref = reference.points;
   e1_ = ref.front().tangent;
   e2_ = reference.up.cross(e1_);
-  std::vector<Eigen::Vector2d> floor(ref.size());
+  std::vector<Eigen::Vector2d>& floor = floor_;
+  floor.resize(ref.size());
   Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
   for (std::size_t i = 0; i < ref.size(); ++i) {
     floor[i] = Eigen::Vector2d(ref[i].floor.dot(e1_), ref[i].floor.dot(e2_));
     lo = lo.cwiseMin(floor[i]);
     hi = hi.cwiseMax(floor[i]);
   }
+  build_chord_box();
   lo.array() -= reach_m + cell_m;
   hi.array() += reach_m + cell_m;
   origin_a_ = static_cast<float>(lo.x());
@@ -57,6 +59,23 @@ void PathGrid::build(const ReferencePaths& reference, double reach_m, double cel
         }
       }
     }
+  }
+}
+
+void PathGrid::build_chord_box() {
+  const Eigen::Vector2d chord = floor_.back() - floor_.front();
+  const Eigen::Vector2d along = chord.norm() > 1e-6 ? Eigen::Vector2d(chord.normalized()) : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  ChordBox& box = chord_box_;
+  box.along = along.x() * e1_ + along.y() * e2_;
+  box.across = across.x() * e1_ + across.y() * e2_;
+  box.along_lo = box.across_lo = INFINITY;
+  box.along_hi = box.across_hi = -INFINITY;
+  for (const Eigen::Vector2d& p : floor_) {
+    box.along_lo = std::min(box.along_lo, p.dot(along));
+    box.along_hi = std::max(box.along_hi, p.dot(along));
+    box.across_lo = std::min(box.across_lo, p.dot(across));
+    box.across_hi = std::max(box.across_hi, p.dot(across));
   }
 }
 

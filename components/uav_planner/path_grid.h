@@ -4,6 +4,8 @@
 // point both rejects points far from the path and tells near which segment (and
 // so at which station) a kept point lies. Built by rasterising each segment's
 // inflated bounding box: O(segments x cells per segment), no per-frame kd-tree.
+// Its chord box (the polyline's bounding box along its chord) and four-lane
+// lookups serve the corridor pass (corridor_points.cc).
 #pragma once
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "components/uav_planner/float_lanes.h"
 #include "components/uav_planner/reference_paths.h"
 
 namespace flisp::uav {
@@ -34,6 +37,23 @@ class PathGrid {
       return -1;
     }
     return cells_[static_cast<std::size_t>(fy) * cols_ + static_cast<std::size_t>(fx)];
+  }
+
+  /// segment_at() of four points; -1 also in the lanes not set in `active`.
+  lanes::Mask segments_at(lanes::Floats a, lanes::Floats b, lanes::Mask active) const {
+    using lanes::Floats;
+    using lanes::Mask;
+    if (cells_.empty()) return Mask{} - 1;
+    const Floats fx = (a - origin_a_) * inverse_cell_;
+    const Floats fy = (b - origin_b_) * inverse_cell_;
+    const Mask in = active & (fx >= 0.0f) & (fy >= 0.0f) & (fx < static_cast<float>(cols_)) &
+                    (fy < static_cast<float>(rows_));
+    // Truncation, as segment_at()'s casts; lanes not `in` read cell 0.
+    const Mask index = __builtin_convertvector(lanes::keep(in, fy), Mask) * static_cast<std::int32_t>(cols_) +
+                       __builtin_convertvector(lanes::keep(in, fx), Mask);
+    const Mask segment{cells_[static_cast<std::size_t>(index[0])], cells_[static_cast<std::size_t>(index[1])],
+                       cells_[static_cast<std::size_t>(index[2])], cells_[static_cast<std::size_t>(index[3])]};
+    return (segment & in) | ~in;
   }
 
   /// Horizontal distance from (a, b) to the floor segment `segment` (level coordinates).
@@ -58,7 +78,20 @@ class PathGrid {
   const Eigen::Vector3d& e1() const { return e1_; }
   const Eigen::Vector3d& e2() const { return e2_; }
 
+  /// The floor polyline's bounding box in a level frame whose first axis runs
+  /// along its chord (first to last point; e1 when they coincide): on a bend or
+  /// a swerve much tighter than the grid's own box, so that a point farther than
+  /// some distance from every segment is rejected with four comparisons.
+  struct ChordBox {
+    Eigen::Vector3d along = Eigen::Vector3d::UnitX();
+    Eigen::Vector3d across = Eigen::Vector3d::UnitY();
+    double along_lo = 0.0, along_hi = 0.0, across_lo = 0.0, across_hi = 0.0;
+  };
+  const ChordBox& chord_box() const { return chord_box_; }
+
  private:
+  void build_chord_box();
+
   Eigen::Vector3d e1_ = Eigen::Vector3d::UnitX();
   Eigen::Vector3d e2_ = Eigen::Vector3d::UnitY();
   float origin_a_ = 0.0f, origin_b_ = 0.0f, inverse_cell_ = 1.0f;
@@ -68,7 +101,10 @@ class PathGrid {
     float a0, b0, da, db, length_sq;
   };
   std::vector<Segment2> segments_;
-  std::vector<float> best_;  // squared distance of each cell's segment (build only)
+  ChordBox chord_box_;
+  // Build only, kept so that a long-lived planner does not reallocate them.
+  std::vector<float> best_;  // squared distance of each cell's segment
+  std::vector<Eigen::Vector2d> floor_;
 };
 
 }  // namespace flisp::uav

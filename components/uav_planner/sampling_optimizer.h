@@ -20,7 +20,9 @@ namespace flisp::uav {
 struct OptimizerReport {
   std::size_t sweeps = 0;       ///< passes over the waypoints
   std::size_t moves = 0;        ///< candidates that replaced a waypoint
-  std::size_t evaluations = 0;  ///< candidates whose cost was computed
+  /// Candidates whose cost was computed (a waypoint whose neighbourhood did not
+  /// change since it was last scored at the same radius is not scored again).
+  std::size_t evaluations = 0;
   /// The least distance from any segment to a corridor point after optimising
   /// (+infinity when no point is near any segment).
   double min_clearance_m = 0.0;
@@ -32,10 +34,22 @@ struct OptimizerReport {
 /// waypoint keeps its station. Returns the lateral offsets r_sp sin t_k.
 void polar_candidate_offsets(double sample_radius_m, std::size_t samples, std::vector<double>& out);
 
+/// Buffers optimise_path() reuses from one call to the next.
+struct OptimizerWorkspace {
+  std::vector<Eigen::Vector3d> initial;
+  std::vector<double> offsets;
+  std::vector<std::size_t> moved_at, scored_at;
+  std::vector<double> scored_radius;
+};
+
 /// Optimises `waypoints` (one per reference point; Gamma_initial after the gate
 /// stage) in place. Safety (eq. (28)): a candidate whose adjacent segments pass
 /// closer than r_safe to a point is taken only if it violates less than the
 /// waypoint where it is; among the rest the least J wins.
+OptimizerReport optimise_path(const ReferencePaths& reference, const SegmentNeighbours& neighbours,
+                              const UavPlannerParams& params, std::vector<Eigen::Vector3d>& waypoints,
+                              OptimizerWorkspace& workspace);
+/// The same with buffers of its own.
 OptimizerReport optimise_path(const ReferencePaths& reference, const SegmentNeighbours& neighbours,
                               const UavPlannerParams& params, std::vector<Eigen::Vector3d>& waypoints);
 

@@ -60,14 +60,36 @@ void SegmentNeighbours::build(const ReferencePaths& reference,
     ys_[k] = p.y();
     zs_[k] = p.z();
   }
+  build_chunks();
+}
+
+void SegmentNeighbours::build_chunks() {
+  const std::size_t segments = this->segments();
+  chunks_.assign(segments + 1, 0);
+  lo_.clear();
+  hi_.clear();
+  for (std::size_t j = 0; j < segments; ++j) {
+    for (std::size_t first = offsets_[j]; first < offsets_[j + 1]; first += kChunk) {
+      const std::size_t last = std::min(first + kChunk, offsets_[j + 1]);
+      Eigen::Vector3f lo(xs_[first], ys_[first], zs_[first]), hi = lo;
+      for (std::size_t k = first + 1; k < last; ++k) {
+        const Eigen::Vector3f p(xs_[k], ys_[k], zs_[k]);
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+      }
+      lo_.push_back(lo);
+      hi_.push_back(hi);
+    }
+    chunks_[j + 1] = lo_.size();
+  }
 }
 
 double SegmentNeighbours::nearest_distance(std::size_t segment, const Eigen::Vector3d& a,
-                                           const Eigen::Vector3d& b) const {
+                                           const Eigen::Vector3d& b, double below_m) const {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  if (offsets_[segment] == offsets_[segment + 1]) return kNone;
   // The optimiser's inner loop (every candidate, both its segments). Squared
   // distances in float over the coordinate arrays, one square root at the end.
-  // Four running minima instead of one: a single min is a serial dependency
-  // chain; the minimum of the same values is the same whatever the order.
   const float ax = static_cast<float>(a.x()), ay = static_cast<float>(a.y()),
               az = static_cast<float>(a.z());
   const Eigen::Vector3f ab = (b - a).cast<float>();
@@ -82,18 +104,26 @@ double SegmentNeighbours::nearest_distance(std::size_t segment, const Eigen::Vec
     const float dx = ex - t * bx, dy = ey - t * by, dz = ez - t * bz;
     return dx * dx + (dy * dy + dz * dz);
   };
-  constexpr float kNone = std::numeric_limits<float>::infinity();
-  float m0 = kNone, m1 = kNone, m2 = kNone, m3 = kNone;
-  std::size_t k = offsets_[segment];
-  const std::size_t end = offsets_[segment + 1];
-  for (; k + 4 <= end; k += 4) {
-    m0 = std::min(m0, distance_sq(k));
-    m1 = std::min(m1, distance_sq(k + 1));
-    m2 = std::min(m2, distance_sq(k + 2));
-    m3 = std::min(m3, distance_sq(k + 3));
+  // A point nearer than `below_m` has a squared distance below `limit` even in
+  // float (the factor is many float roundings); one not found is farther than
+  // below_m.
+  float best = below_m < kNone ? static_cast<float>(below_m * below_m * (1.0 + 1e-6))
+                               : std::numeric_limits<float>::infinity();
+  const float limit = best;
+  // The segment's box; a chunk whose box is farther from it than the best so far
+  // (with a margin for the float rounding of the distances) holds no nearer point.
+  const Eigen::Vector3f a_f(ax, ay, az), b_f = a_f + ab;
+  const Eigen::Vector3f seg_lo = a_f.cwiseMin(b_f), seg_hi = a_f.cwiseMax(b_f);
+  for (std::size_t c = chunks_[segment]; c < chunks_[segment + 1]; ++c) {
+    const Eigen::Vector3f gap =
+        (lo_[c] - seg_hi).cwiseMax(seg_lo - hi_[c]).cwiseMax(Eigen::Vector3f::Zero());
+    if (gap.squaredNorm() > best * 1.001f + 1e-3f) continue;
+    const std::size_t first = offsets_[segment] + kChunk * (c - chunks_[segment]);
+    const std::size_t last = std::min(first + kChunk, offsets_[segment + 1]);
+    for (std::size_t k = first; k < last; ++k) best = std::min(best, distance_sq(k));
   }
-  for (; k < end; ++k) m0 = std::min(m0, distance_sq(k));
-  return std::sqrt(static_cast<double>(std::min(std::min(m0, m1), std::min(m2, m3))));
+  if (!(best < limit)) return kNone;
+  return std::sqrt(static_cast<double>(best));
 }
 
 }  // namespace flisp::uav

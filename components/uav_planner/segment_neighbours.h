@@ -2,7 +2,10 @@
 // that any position the optimiser may give that segment can come within the
 // corridor radius of. As in the prototype, a radius search around each segment's
 // midpoint (radius L/2 + comm sphere + corridor), then an exact point-to-segment
-// distance (eq. (29)) per query; the points are copied per segment, contiguous.
+// distance (eq. (29)) per query; the points are copied per segment, contiguous,
+// in chunks of up to kChunk (cloud order: neighbours in the scan, so close
+// together) with a bounding box each, so that a query skips the chunks that
+// cannot hold a nearer point.
 #pragma once
 
 #include <cstddef>
@@ -37,15 +40,27 @@ class SegmentNeighbours {
   std::size_t total() const { return xs_.size(); }
 
   /// Eq. (28)-(29): the distance from the segment a-b to the nearest point kept for
-  /// `segment`; +infinity when none was kept.
-  double nearest_distance(std::size_t segment, const Eigen::Vector3d& a,
-                          const Eigen::Vector3d& b) const;
+  /// `segment`; +infinity when none was kept. With `below_m` (the optimiser's
+  /// costs ignore points beyond the corridor radius), the search may stop at that
+  /// distance: the same distance when the nearest point is nearer than below_m,
+  /// +infinity when it is farther (at below_m itself, within float rounding,
+  /// either).
+  double nearest_distance(std::size_t segment, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                          double below_m = std::numeric_limits<double>::infinity()) const;
+
+  static constexpr std::size_t kChunk = 8;
 
  private:
+  void build_chunks();
+
   std::vector<std::size_t> offsets_;
   // The kept points, segment by segment, as coordinate arrays (the distance loop
   // reads each coordinate contiguously).
   std::vector<float> xs_, ys_, zs_;
+  // Chunk k of segment j holds points offsets_[j] + kChunk (k - chunks_[j]) on;
+  // its box is lo_[k], hi_[k].
+  std::vector<std::size_t> chunks_;
+  std::vector<Eigen::Vector3f> lo_, hi_;
   // Build only, kept so that a long-lived planner does not reallocate them.
   struct Reach {
     Eigen::Vector3f centre;

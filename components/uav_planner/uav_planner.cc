@@ -53,13 +53,20 @@ const char* to_string(UavPlanStatus status) {
   return "unknown";
 }
 
-UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
+             const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
              const Eigen::Vector3d& up, const UavPlannerParams& params) {
   UavWorkspace workspace;
-  return plan_with(ugv_path, cloud, up, params, workspace);
+  return plan_with(ugv_path, centreline, cloud, up, params, workspace);
 }
 
-UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+             const Eigen::Vector3d& up, const UavPlannerParams& params) {
+  return plan(ugv_path, {}, cloud, up, params);
+}
+
+UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
+                  const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
                   const Eigen::Vector3d& up, const UavPlannerParams& params,
                   UavWorkspace& workspace) {
   UavPlan plan;
@@ -87,6 +94,15 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::Cloud
   {
     ugv::ScopedStageTimer timer(plan.timings, "reference");
     build_reference_paths(ugv_path, up, params.reference, reference);
+    if (!centreline.empty()) {
+      plan.centreline_problem = check_centreline(centreline, up);
+      if (plan.centreline_problem.empty()) {
+        plan.centreline_points = desired_from_centreline(centreline, params.reference, reference);
+        if (plan.centreline_points == 0) {
+          plan.centreline_problem = "the centreline crosses no waypoint's cross-section";
+        }
+      }
+    }
     initial_path(reference, params.reference.comm_radius_m, waypoints);  // eq. (25)
     for (std::size_t i = 0; i < waypoints.size(); ++i) {
       plan.projected_points += waypoints[i] != reference.points[i].desired;
@@ -130,7 +146,7 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::Cloud
   }
   {
     ugv::ScopedStageTimer timer(plan.timings, "optimise");
-    plan.optimizer = optimise_path(reference, workspace.neighbours, params, waypoints);
+    plan.optimizer = optimise_path(reference, workspace.neighbours, params, waypoints, workspace.optimizer);
   }
   {
     ugv::ScopedStageTimer timer(plan.timings, "check");
@@ -152,7 +168,12 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::Cloud
             << " m above the floor, stations " << plan.gate.first_station_m << "-"
             << plan.gate.last_station_m << " m";
   }
-  if (plan.non_finite_points > 0) summary << "; " << plan.non_finite_points << " non-finite points skipped";
+  if (plan.centreline_points > 0) {
+    summary << "; P_h from the centreline at " << plan.centreline_points << " of " << plan.path_m.size()
+            << " waypoints, " << plan.projected_points << " projected into the sphere (eq. 25)";
+  } else if (!plan.centreline_problem.empty()) {
+    summary << "; P_h from the UGV path: " << plan.centreline_problem;
+  }
   plan.reason = summary.str();
   return plan;
 }
@@ -161,9 +182,15 @@ UavPlanner::UavPlanner(const UavPlannerParams& params) : params_(params) {
   if (const std::string bad = params_.validate(); !bad.empty()) throw std::invalid_argument(bad);
 }
 
+UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path,
+                         const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
+                         const Eigen::Vector3d& up) {
+  return plan_with(ugv_path, centreline, cloud, up, params_, workspace_);
+}
+
 UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
                          const Eigen::Vector3d& up) {
-  return plan_with(ugv_path, cloud, up, params_, workspace_);
+  return plan(ugv_path, {}, cloud, up);
 }
 
 }  // namespace flisp::uav

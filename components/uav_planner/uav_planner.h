@@ -1,7 +1,8 @@
 // The FLISP UAV planner (paper section IV-B) as one call: the UGV planner's final
 // path and the LiDAR cloud in, the UAV's waypoints out.
 //
-// Stages (docs/uav_planner.md): reference paths P_lowest and P_h, the initial path
+// Stages (docs/uav_planner.md): reference paths P_lowest and P_h (from the tunnel
+// centreline when given), the initial path
 // of eq. (25), the corridor points, the sluice-gate dive and recovery, the
 // per-segment obstacle search, the dynamic-sampling optimisation of eq. (26)-(35)
 // and a final check of every constraint.
@@ -47,6 +48,13 @@ struct UavPlan {
   std::size_t corridor_rows_skipped = 0;  ///< organized rows whose beam cannot reach the band
   std::size_t neighbour_points = 0;  ///< points kept for the segments (eq. (28) search)
   std::size_t projected_points = 0;  ///< eq. (25): P_h points moved onto the sphere
+  /// P_h points taken from the tunnel centreline (paper IV-B); 0 when none was
+  /// given or it was unusable, and P_h is the UGV path lifted (see
+  /// centreline_problem).
+  std::size_t centreline_points = 0;
+  /// Why a centreline that was given was not used, e.g. "centreline point 3 is
+  /// not finite"; "" when it was used or none was given.
+  std::string centreline_problem;
   GateDive gate;
   OptimizerReport optimizer;
   /// "input", "reference", "corridor", "gate", "neighbours", "optimise", "check",
@@ -60,17 +68,26 @@ struct UavWorkspace {
   PathGrid grid;
   std::vector<CorridorPoint> corridor;
   SegmentNeighbours neighbours;
+  OptimizerWorkspace optimizer;
 };
 
 /// Plans the UAV path over `ugv_path` (the UGV planner's final path, LiDAR frame,
-/// on the floor, near to far) in `cloud` (the same frame). `up`: the direction
-/// against gravity in that frame (+z when the LiDAR is level). Never throws on bad
-/// data or parameters.
+/// on the floor, near to far) in `cloud` (the same frame). `centreline`: the
+/// tunnel centreline on the floor as the UGV planner found it before obstacle
+/// avoidance (same frame, near to far), from which P_h is projected (paper IV-B);
+/// empty, or unusable (UavPlan::centreline_problem), and P_h is the UGV path
+/// lifted. `up`: the direction against gravity in that frame (+z when the LiDAR
+/// is level). Never throws on bad data or parameters.
+UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
+             const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
+             const Eigen::Vector3d& up, const UavPlannerParams& params);
+/// plan() without a centreline: P_h is the UGV path lifted.
 UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
              const Eigen::Vector3d& up, const UavPlannerParams& params);
 
 /// plan() with the caller's workspace (no allocation once it has grown).
-UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
+UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
+                  const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
                   const Eigen::Vector3d& up, const UavPlannerParams& params,
                   UavWorkspace& workspace);
 
@@ -79,6 +96,9 @@ class UavPlanner {
  public:
   /// Throws std::invalid_argument with UavPlannerParams::validate()'s message.
   explicit UavPlanner(const UavPlannerParams& params);
+  UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
+               const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
+               const Eigen::Vector3d& up);
   UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
                const Eigen::Vector3d& up);
   const UavPlannerParams& params() const { return params_; }

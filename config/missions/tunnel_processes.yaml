@@ -61,7 +61,8 @@ processes:
       - name: ugv_planner
         type: ugv/flisp_planner
         params: {attitude: {tunnel_diameter_m: 13}}
-        remap: {cloud: os/points, imu: os/imu, path: ugv/path, status: ugv/status}
+        remap: {cloud: os/points, imu: os/imu, path: ugv/path, centreline: ugv/centreline,
+                status: ugv/status}
       - name: ugv_follower
         type: ugv/trajectory_follower
         params:
@@ -73,7 +74,8 @@ processes:
     components:
       - name: uav_planner
         type: uav/flisp_planner
-        remap: {ugv_path: ugv/path, cloud: os/points, path: uav/path, status: uav/status}
+        remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline, path: uav/path,
+                status: uav/status}
       - name: uav_follower
         type: uav/trajectory_follower
         params: {uav_pose_reference: ugv_base}

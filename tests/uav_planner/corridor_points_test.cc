@@ -1,9 +1,12 @@
-// The corridor pass (corridor_points.h): skipping the rows of an organized scan
-// whose beam cannot reach the band keeps exactly the points of a full pass; the
-// beam bound itself; the optimiser's distance loop (segment_neighbours.h).
+// The corridor pass (corridor_points.h): four points at a time it keeps exactly
+// the points of the point-by-point definition, in every layout; skipping the rows
+// of an organized scan whose beam cannot reach the band keeps exactly the points
+// of a full pass; the beam bound itself; the optimiser's distance loop
+// (segment_neighbours.h).
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "components/uav_planner/corridor_points.h"
@@ -47,6 +50,95 @@ void check_culled_equals_full(const char* world, double station, double heading)
     CHECK(culled[k].point == full[k].point);
     CHECK(culled[k].segment == full[k].segment);
   }
+}
+
+// The header's definition, one point at a time in row-major order (Eigen's
+// float dot products).
+std::vector<CorridorPoint> point_by_point(const ugv::CloudView& cloud, const PathGrid& grid,
+                                          const CorridorReach& reach, std::size_t& non_finite) {
+  const Eigen::Vector3f up = kUp.cast<float>(), e1 = grid.e1().cast<float>(),
+                        e2 = grid.e2().cast<float>();
+  const float band_lo = static_cast<float>(reach.uav_u_min), band_hi = static_cast<float>(reach.uav_u_max);
+  const float radius = static_cast<float>(reach.corridor_radius_m);
+  const float lateral = static_cast<float>(reach.lateral_reach_m);
+  std::vector<CorridorPoint> kept;
+  non_finite = 0;
+  for (std::size_t r = 0; r < cloud.rows; ++r) {
+    for (std::size_t c = 0; c < cloud.cols; ++c) {
+      const Eigen::Vector3f p = cloud.at(r, c);
+      const float u = p.dot(up);
+      if (!(u >= band_lo - radius && u <= band_hi + radius)) {
+        non_finite += !std::isfinite(u);
+        continue;
+      }
+      const float a = p.dot(e1), b = p.dot(e2);
+      const int segment = grid.segment_at(a, b);
+      if (segment < 0) continue;
+      const float dz = u < band_lo ? band_lo - u : (u > band_hi ? u - band_hi : 0.0f);
+      const float beside = std::sqrt(std::max(0.0f, radius * radius - dz * dz));
+      if (grid.horizontal_distance(segment, a, b) <= lateral + beside) kept.push_back({p, segment});
+    }
+  }
+  return kept;
+}
+
+void check_same(const std::vector<CorridorPoint>& got, const std::vector<CorridorPoint>& expected) {
+  REQUIRE(got.size() == expected.size());
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    CHECK(got[k].point == expected[k].point);
+    CHECK(got[k].segment == expected[k].segment);
+  }
+}
+
+TEST_CASE("four points at a time: the point-by-point definition's points, in every layout",
+          "[uav_planner]") {
+  const SimWorld sim(source_path("config/worlds/straight_several_people.yaml"));
+  const SimWorld::Frame frame = sim.scan(20.0, 0.0, 1);
+  ReferencePaths reference;
+  build_reference_paths(frame.ugv.path_m, kUp, ReferenceParams{}, reference);
+  PathGrid grid;
+  grid.build(reference, 3.7, 1.0);
+  const CorridorReach band = default_band(frame.floor_z_in_lidar_m);
+  const ugv::CloudView view = frame.view();
+  std::size_t expected_non_finite = 0;
+  const std::vector<CorridorPoint> expected = point_by_point(view, grid, band, expected_non_finite);
+  REQUIRE(expected.size() > 100);  // the people
+  REQUIRE(expected_non_finite > 100);
+  std::vector<CorridorPoint> out;
+
+  // The message's interleaved points (x, y, z consecutive): 16-byte loads.
+  CHECK(gather_corridor_points(view, grid, kUp, band, out, false).non_finite == expected_non_finite);
+  check_same(out, expected);
+
+  // Planar arrays (strided loads), 1021 columns: the rows end in a partial block.
+  const std::size_t cols = 1021;
+  std::vector<float> x, y, z;
+  std::vector<CorridorPoint> expected_planar;
+  for (std::size_t r = 0; r < view.rows; ++r) {
+    for (std::size_t c = 0; c < cols; ++c) {
+      const Eigen::Vector3f p = view.at(r, c);
+      x.push_back(p.x());
+      y.push_back(p.y());
+      z.push_back(p.z());
+    }
+  }
+  const ugv::CloudView planar = ugv::CloudView::planar(x.data(), y.data(), z.data(), view.rows, cols, true);
+  std::size_t planar_non_finite = 0;
+  const std::vector<CorridorPoint> expected_partial = point_by_point(planar, grid, band, planar_non_finite);
+  CHECK(gather_corridor_points(planar, grid, kUp, band, out, false).non_finite == planar_non_finite);
+  check_same(out, expected_partial);
+
+  // x, y, z the last 12 bytes of each 16-byte point: a 16-byte load at the cloud's
+  // last point would read past the buffer (which is sized exactly).
+  std::vector<std::uint8_t> tight(view.rows * cols * 16);
+  for (std::size_t i = 0; i < view.rows * cols; ++i) {
+    const float xyz[3] = {x[i], y[i], z[i]};
+    std::memcpy(tight.data() + 16 * i + 4, xyz, sizeof xyz);
+  }
+  const ugv::CloudView packed =
+      ugv::CloudView::interleaved(tight.data(), 16, 16 * cols, 4, 8, 12, view.rows, cols, true);
+  CHECK(gather_corridor_points(packed, grid, kUp, band, out, false).non_finite == planar_non_finite);
+  check_same(out, expected_partial);
 }
 
 TEST_CASE("skipping rows keeps exactly the full pass's points on simulated sweeps",
@@ -161,6 +253,18 @@ TEST_CASE("segment distances: the same as the Vector3f formula, bit for bit", "[
     }
     CHECK(matches);
     CHECK(d >= std::sqrt(static_cast<double>(exact)));
+    // With `below_m`: the same distance when the nearest point is nearer, none when
+    // it is clearly farther (at below_m itself, float rounding may go either way).
+    for (const double below : {0.3, 1.2, d, std::nextafter(d, INFINITY), 10.0}) {
+      const double capped = neighbours.nearest_distance(j, a, b, below);
+      if (d < below) {
+        CHECK(capped == d);
+      } else if (d > below * (1.0 + 1e-5)) {
+        CHECK(capped == INFINITY);
+      } else {
+        CHECK((capped == d || capped == INFINITY));
+      }
+    }
   }
 }
 

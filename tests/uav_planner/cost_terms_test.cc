@@ -1,6 +1,8 @@
 // The terms of eq. (27)-(33) against hand-computed values (cost_terms.h).
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include "components/uav_planner/cost_terms.h"
 
 namespace flisp::uav::test {
@@ -55,6 +57,23 @@ TEST_CASE("eq. (27): J = alpha J1 + beta J2 - eta J3 + delta J4", "[uav_planner]
   t.progress = 100.0;
   t.height = 1000.0;
   CHECK(total_cost(t, w) == Approx(2.0 + 30.0 - 500.0 + 7000.0));
+}
+
+TEST_CASE("NeighbourTerms: the free functions' values exactly", "[uav_planner]") {
+  std::srand(3);
+  const auto any = [] { return -5.0 + 10.0 * std::rand() / RAND_MAX; };
+  const Eigen::Vector3d up = Eigen::Vector3d(0.1, -0.2, 1.0).normalized();
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d start(any(), any(), any());
+    const Eigen::Vector3d end = k % 10 == 0 ? start : Eigen::Vector3d(any(), any(), any());
+    const NeighbourTerms terms(start, end, up);
+    for (int c = 0; c < 5; ++c) {
+      const Eigen::Vector3d zeta(any(), any(), any());
+      CHECK(terms.smoothness(zeta) == smoothness_cost(zeta, start, end));
+      CHECK(terms.progress(zeta) == progress_reward(zeta, start, end));
+      CHECK(terms.height(zeta) == height_cost(zeta, start, up));
+    }
+  }
 }
 
 }  // namespace

@@ -93,7 +93,9 @@ TEST_CASE("NaN and infinite cloud points are skipped and counted; the rest still
   CHECK(plan.corridor_points > 0);
   CHECK(plan.corridor_points < pillar + 1);
   CHECK(min_distance_to_polyline(cloud, plan.path_m) >= 0.8);
-  CHECK(plan.reason.find("102 non-finite points skipped") != std::string::npos);
+  // Counted in non_finite_points, not in the summary: the component adds it to
+  // its status and logs it only when it changes much.
+  CHECK(plan.reason.find("non-finite") == std::string::npos);
 }
 
 TEST_CASE("a malformed cloud view: invalid_input", "[uav_planner]") {

@@ -1,6 +1,6 @@
 // uav/flisp_planner hosted by the framework in one process: a feeder publishes a
-// simulated sluice-gate cloud and a UGV path stamped like it, a sink keeps the UAV
-// paths and statuses. DDS domains 60-64.
+// simulated sluice-gate cloud, a UGV path and a centreline stamped like it, a sink
+// keeps the UAV paths and statuses. DDS domains 110-114.
 #include <catch2/catch.hpp>
 
 #include <chrono>
@@ -26,12 +26,18 @@
 namespace flisp::uav::test {
 namespace {
 
+// What the feeder publishes: a cloud, a UGV path or a centreline.
+struct Centreline {
+  msg::Path path;
+};
+using Outgoing = std::variant<msg::PointCloud, msg::Path, Centreline>;
+
 struct Exchange {
   std::mutex mutex;
-  std::deque<std::variant<msg::PointCloud, msg::Path>> outbox;
+  std::deque<Outgoing> outbox;
   std::vector<msg::Path> paths;
   std::vector<msg::PlannerStatus> statuses;
-  void send(std::variant<msg::PointCloud, msg::Path> m) {
+  void send(Outgoing m) {
     std::lock_guard<std::mutex> lock(mutex);
     outbox.push_back(std::move(m));
   }
@@ -59,8 +65,9 @@ class UavFeeder : public core::Component {
   explicit UavFeeder(core::ComponentContext& context) : Component(context) {
     cloud_ = declare_output<msg::PointCloud>("cloud");
     path_ = declare_output<msg::Path>("ugv_path");
+    centreline_ = declare_output<msg::Path>("centreline");
     declare_timer("feed", 0.005, [this] {
-      std::optional<std::variant<msg::PointCloud, msg::Path>> next;
+      std::optional<Outgoing> next;
       {
         std::lock_guard<std::mutex> lock(exchange().mutex);
         if (exchange().outbox.empty()) return;
@@ -69,8 +76,10 @@ class UavFeeder : public core::Component {
       }
       if (auto* cloud = std::get_if<msg::PointCloud>(&*next)) {
         cloud_.publish(std::move(*cloud));
+      } else if (auto* path = std::get_if<msg::Path>(&*next)) {
+        path_.publish(std::move(*path));
       } else {
-        path_.publish(std::get<msg::Path>(std::move(*next)));
+        centreline_.publish(std::get<Centreline>(std::move(*next)).path);
       }
     });
   }
@@ -78,6 +87,7 @@ class UavFeeder : public core::Component {
  private:
   core::Output<msg::PointCloud> cloud_;
   core::Output<msg::Path> path_;
+  core::Output<msg::Path> centreline_;
 };
 
 class UavSink : public core::Component {
@@ -109,11 +119,13 @@ std::string deployment_yaml(int domain_id) {
          "processes:\n"
          "  - name: only\n"
          "    components:\n"
-         "      - {name: feeder, type: test/uav_feeder, remap: {cloud: lidar/points, ugv_path: ugv/path}}\n"
+         "      - {name: feeder, type: test/uav_feeder,\n"
+         "         remap: {cloud: lidar/points, ugv_path: ugv/path, centreline: ugv/centreline}}\n"
          "      - name: planner\n"
          "        type: uav/flisp_planner\n"
          "        params: {safety: {r_safe_m: 0.8}}\n"
-         "        remap: {cloud: lidar/points, ugv_path: ugv/path, path: uav/path, status: uav/status}\n"
+         "        remap: {cloud: lidar/points, ugv_path: ugv/path, centreline: ugv/centreline,\n"
+         "                path: uav/path, status: uav/status}\n"
          "      - {name: sink, type: test/uav_sink, remap: {path: uav/path, status: uav/status}}\n";
 }
 
@@ -135,36 +147,52 @@ msg::Path ugv_path_message(const std::vector<Eigen::Vector3d>& points, const msg
   return path;
 }
 
-TEST_CASE("uav/flisp_planner: a UGV path and its cloud give a UAV path under the gate; "
-          "a blocked UGV path makes the UAV hold",
+TEST_CASE("uav/flisp_planner: a UGV path, its cloud and centreline give a UAV path under the "
+          "gate; a blocked UGV path makes the UAV hold; a lost centreline, P_h from the UGV path",
           "[uav_planner][component]") {
   const SimWorld world("config/worlds/sluice_gate.yaml");
   SimWorld::Frame frame = world.scan(45.0, 0.0);
   REQUIRE(frame.ugv.path_m.size() >= 2);
 
-  const core::Deployment deployment = core::parse_deployment(deployment_yaml(60), "uav.yaml");
+  const core::Deployment deployment = core::parse_deployment(deployment_yaml(110), "uav.yaml");
   core::runtime::Process process(deployment, "only");
   process.start();
 
-  const core::TimeNs first = core::seconds_to_ns(100.0), second = core::seconds_to_ns(100.1);
+  // Four frames 0.1 s apart: planned with its centreline; blocked; its centreline
+  // lost; planned with its centreline. The clear tunnel's UGV path runs along the
+  // centreline, so it serves as the centreline here.
+  std::vector<core::TimeNs> stamps;
+  for (int k = 0; k < 4; ++k) stamps.push_back(core::seconds_to_ns(100.0 + 0.1 * k));
   msg::Header header;
   header.frame_id(frame.cloud.header().frame_id());
-  header.stamp(core::to_msg_time(first));
   msg::PointCloud cloud = frame.cloud;
-  cloud.header(header);
-  exchange().send(cloud);
-  exchange().send(ugv_path_message(frame.ugv.path_m, header, msg::PATH_VALID, ""));
-  header.stamp(core::to_msg_time(second));
-  cloud.header(header);
-  exchange().send(cloud);
-  exchange().send(ugv_path_message({}, header, msg::PATH_BLOCKED, "blocked: a person"));
+  for (int k = 0; k < 4; ++k) {
+    header.stamp(core::to_msg_time(stamps[k]));
+    cloud.header(header);
+    exchange().send(cloud);
+    const bool blocked = k == 1;
+    const std::vector<Eigen::Vector3d> points = blocked ? std::vector<Eigen::Vector3d>{} : frame.ugv.path_m;
+    const Centreline centreline{
+        ugv_path_message(points, header, blocked ? msg::PATH_BLOCKED : msg::PATH_VALID, "")};
+    // The first centreline before its path (as between processes), the others after.
+    if (k == 0) exchange().send(centreline);
+    exchange().send(ugv_path_message(points, header, blocked ? msg::PATH_BLOCKED : msg::PATH_VALID,
+                                     blocked ? "blocked: a person" : ""));
+    if (k != 0 && k != 2) exchange().send(centreline);
+  }
 
   const bool arrived = flisp::test::wait_until(
-      [&] { return exchange().result(first) && exchange().result(second); }, std::chrono::seconds(20));
+      [&] {
+        for (const core::TimeNs stamp : stamps) {
+          if (!exchange().result(stamp)) return false;
+        }
+        return true;
+      },
+      std::chrono::seconds(20));
   process.stop();
   REQUIRE(arrived);
 
-  const auto [path, status] = *exchange().result(first);
+  const auto [path, status] = *exchange().result(stamps[0]);
   INFO(status.reason());
   CHECK(status.planner() == "flisp_uav");
   CHECK(status.state() == msg::PLANNER_OK);
@@ -172,6 +200,8 @@ TEST_CASE("uav/flisp_planner: a UGV path and its cloud give a UAV path under the
   CHECK(path.header().frame_id() == "os_lidar");
   REQUIRE(path.poses().size() > 10);
   CHECK(status.stages().size() >= 6);
+  CHECK(status.reason().find("P_h from the centreline") != std::string::npos);
+  CHECK(status.reason().find("non-finite points skipped") != std::string::npos);  // no returns
   // 5 m above the floor at the start, lower under the gate (station 60, 15 m ahead).
   const double floor_z = frame.floor_z_in_lidar_m;
   CHECK(path.poses().front().pose().position().z() - floor_z == Approx(5.0).margin(0.3));
@@ -181,17 +211,28 @@ TEST_CASE("uav/flisp_planner: a UGV path and its cloud give a UAV path under the
   }
   CHECK(lowest <= 3.5 - 0.8 + 0.05);
 
-  const auto [held, held_status] = *exchange().result(second);
+  const auto [held, held_status] = *exchange().result(stamps[1]);
   CHECK(held.status() == msg::PATH_BLOCKED);
   CHECK(held.poses().empty());
   CHECK(held.reason() == "UAV holds: the UGV path is blocked: blocked: a person");
   CHECK(held_status.state() == msg::PLANNER_STOPPED);
+
+  const auto [fallback, fallback_status] = *exchange().result(stamps[2]);
+  INFO(fallback_status.reason());
+  CHECK(fallback.status() == msg::PATH_VALID);
+  CHECK(fallback_status.reason().find("P_h from the UGV path: the centreline of this UGV path did not come") !=
+        std::string::npos);
+
+  const auto [again, again_status] = *exchange().result(stamps[3]);
+  CHECK(again.status() == msg::PATH_VALID);
+  CHECK(again_status.reason().find("P_h from the centreline") != std::string::npos);
+  CHECK(again_status.reason().find("P_h from the UGV path") == std::string::npos);
 }
 
 }  // namespace
 }  // namespace flisp::uav::test
 
 FLISP_REGISTER_COMPONENT("test/uav_feeder", flisp::uav::test::UavFeeder,
-                         "publishes the clouds and UGV paths a test queues")
+                         "publishes the clouds, UGV paths and centrelines a test queues")
 FLISP_REGISTER_COMPONENT("test/uav_sink", flisp::uav::test::UavSink,
                          "keeps the UAV planner's paths and statuses")
