@@ -391,9 +391,17 @@ void run_stages(const CloudView& cloud, const Eigen::Vector3d& specific_force,
                                        std::abs(floor_section.vehicle_offset_from_axis_m));
       ObstacleDetectionParams entry_corridor = params.obstacles;
       entry_corridor.checked_fraction = 1.0;
-      entry_corridor.min_height_above_path_m +=
-          entry_floor.floor_rise_m(farthest + entry_corridor.lateral_half_width_m) -
-          entry_floor.floor_rise_m(farthest);
+      const double rise = entry_floor.floor_rise_m(farthest + entry_corridor.lateral_half_width_m) -
+                          entry_floor.floor_rise_m(farthest);
+      entry_corridor.min_height_above_path_m += rise;
+      if (entry_corridor.min_height_above_path_m >= entry_corridor.max_height_above_path_m) {
+        // So far up the invert that the floor climbs out of the corridor's box: no
+        // vehicle drives there (and stage 7's box would be empty).
+        std::ostringstream out;
+        out << "blocked: the way from the vehicle onto the path (" << std::abs(entry.offset_m)
+            << " m aside) crosses floor rising " << rise << " m across the corridor";
+        return finish(PlanStatus::stopped, out.str());
+      }
       if (moved.size() >= 2 &&
           detect_obstacles(near, moved, entry_corridor, Eigen::Vector3d::UnitZ()).blocked()) {
         // The vehicle cannot get onto the path without passing that close to an

@@ -93,7 +93,7 @@ TEST_CASE("a straight tunnel: a valid path to the horizon and a status with the 
   const TunnelScan& scan = straight_scan();
   harness().send(to_cloud(scan, 1000.0));
   harness().send(imu_at(1000.004, scan.specific_force_mps2()));
-  REQUIRE(harness().wait_for(1000.0));
+  REQUIRE(harness().wait_for_path(1000.0));
 
   const msg::Path path = *harness().path_at(1000.0);
   INFO("path reason: " << path.reason());
@@ -139,7 +139,7 @@ TEST_CASE("a closed gate: stopped with an empty blocked path; an unreadable clou
   const TunnelScan gate = make_tunnel_scan(spec);
   harness().send(to_cloud(gate, 1000.0));
   harness().send(imu_at(1000.0, gate.specific_force_mps2()));
-  REQUIRE(harness().wait_for(1000.0));
+  REQUIRE(harness().wait_for_path(1000.0));
   const msg::PlannerStatus status = *harness().status_at(1000.0);
   CHECK(status.state() == msg::PLANNER_STOPPED);
   CHECK_THAT(status.reason(), Catch::StartsWith("blocked: no free cell reachable"));
@@ -158,7 +158,7 @@ TEST_CASE("a closed gate: stopped with an empty blocked path; an unreadable clou
   harness().send(imu_at(1001.0, straight_scan().specific_force_mps2()));
   harness().send(to_cloud(straight_scan(), 1002.0));
   harness().send(imu_at(1002.0, straight_scan().specific_force_mps2()));
-  REQUIRE(harness().wait_for(1002.0));
+  REQUIRE(harness().wait_for_path(1002.0));
   CHECK(harness().status_at(1001.0)->state() == msg::PLANNER_INVALID_INPUT);
   CHECK_THAT(harness().status_at(1001.0)->reason(), Catch::StartsWith("cloud: "));
   CHECK(harness().path_at(1001.0)->status() == msg::PATH_INVALID);
@@ -170,7 +170,7 @@ TEST_CASE("an absurd specific force: invalid input, an empty invalid path",
   Running running(184, "ugv/astar_planner", "{}");
   harness().send(to_cloud(straight_scan(), 1000.0));
   harness().send(imu_at(1000.0, Eigen::Vector3d(0.0, 0.0, -9.81)));  // upside down
-  REQUIRE(harness().wait_for(1000.0));
+  REQUIRE(harness().wait_for_path(1000.0));
   const msg::PlannerStatus status = *harness().status_at(1000.0);
   CHECK(status.state() == msg::PLANNER_INVALID_INPUT);
   CHECK_THAT(status.reason(), Catch::StartsWith("specific force: "));
@@ -196,7 +196,7 @@ TEST_CASE("no IMU: a stale-input status and an empty invalid path, until pairs r
   }
   harness().send(to_cloud(scan, 1010.0));
   harness().send(imu_at(1010.0, scan.specific_force_mps2()));
-  REQUIRE(harness().wait_for(1010.0));
+  REQUIRE(harness().wait_for_path(1010.0));
   CHECK(harness().status_at(1010.0)->state() == msg::PLANNER_OK);
 }
 

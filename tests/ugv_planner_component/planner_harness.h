@@ -185,6 +185,10 @@ struct Harness {
     return flisp::test::wait_until(
         [&] { return path_at(stamp) && centreline_at(stamp) && status_at(stamp); }, timeout);
   }
+  /// Waits for the path and the status only: a baseline planner has no centreline.
+  bool wait_for_path(Seconds stamp, std::chrono::milliseconds timeout = std::chrono::seconds(20)) {
+    return flisp::test::wait_until([&] { return path_at(stamp) && status_at(stamp); }, timeout);
+  }
 };
 
 inline Harness& harness() {
