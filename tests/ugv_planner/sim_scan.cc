@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "components/point_cloud_utils/point_cloud_fields.h"
 #include "components/sim_lidar/os1_cloud.h"
@@ -90,5 +91,12 @@ double SimWorldScanner::station_of(const Eigen::Vector3d& world) const {
   return state_->queries.locate(world).station_m;
 }
 double SimWorldScanner::end_station_m() const { return state_->world.end_station_m(); }
+
+double SimWorldScanner::gate_station_m(const std::string& name) const {
+  for (const sim::Gate& gate : state_->world.gates) {
+    if (gate.name == name) return gate.station_m;
+  }
+  throw std::runtime_error("the world has no gate '" + name + "'");
+}
 
 }  // namespace flisp::ugv::test

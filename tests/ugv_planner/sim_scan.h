@@ -38,6 +38,8 @@ class SimWorldScanner {
   double lateral_of(const Eigen::Vector3d& world) const;
   double station_of(const Eigen::Vector3d& world) const;
   double end_station_m() const;
+  /// The upstream face's station of the world's gate `name`; throws if it has none.
+  double gate_station_m(const std::string& name) const;
 
  private:
   struct State;

@@ -36,12 +36,13 @@ double worst_lateral_m(const test::SimWorldScanner& world, const test::SimScan& 
   return worst;
 }
 
-TEST_CASE("the field site's entrance gate: planned from station 8 to 16, through the opening",
+TEST_CASE("the field site's entrance gate: planned from 4 m before to 4 m past it, through the opening",
           "[sim_worlds]") {
-  // The gate (1.5 m thick, 5 m wide opening) at station 12: its face in the wall crop
-  // stopped every frame from station 10 ("0.36 m RMS off a circle").
+  // The gate (1.5 m thick, 5 m wide opening): its face in the wall crop stopped every
+  // frame from 2 m before it ("0.36 m RMS off a circle").
   const test::SimWorldScanner world("config/worlds/field_site.yaml");
-  for (double station = 8.0; station <= 16.0; station += 0.5) {
+  const double gate = world.gate_station_m("entrance");
+  for (double station = gate - 4.0; station <= gate + 4.0; station += 0.5) {
     for (const double lateral : {-0.4, 0.0, 0.4}) {
       const test::SimScan scan = world.scan({station, lateral, 0.03, 0.0});
       const UgvPlan p = plan(scan.view(), scan.specific_force_mps2, mission_params());
@@ -51,7 +52,7 @@ TEST_CASE("the field site's entrance gate: planned from station 8 to 16, through
       for (const Eigen::Vector3d& point : p.path_m) {
         const Eigen::Vector3d w = scan.world_from_lidar * point;
         const double s = world.station_of(w);
-        if (s > 11.5 && s < 14.0) CHECK(std::abs(world.lateral_of(w)) < 2.5 - 0.4);
+        if (s > gate - 0.5 && s < gate + 2.0) CHECK(std::abs(world.lateral_of(w)) < 2.5 - 0.4);
       }
     }
   }
