@@ -4,7 +4,9 @@
 // the LiDAR frame at the latest pose's stamp: the odometry's for the UGV (the
 // path is fixed in odom), the ground truth's for the UAV (fixed in the world,
 // as a planner seeing the tunnel makes it). The UAV follower gets the UAV
-// relative to the UGV from sim/uav_tracker. DDS domains 65-68 and 174.
+// relative to the UGV from sim/uav_tracker; flying a path alone (sync off) or
+// kept level with the UGV driving underneath (sync on). DDS domains 65-68 and
+// 174-178.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -215,12 +217,13 @@ std::string deployment(int domain, double duration_s, const std::string& ugv_fol
   return y.str();
 }
 
-// The UAV follower flies sim/uav along a 12 m path at 3 m, fixed in the world
-// from station 10 (where both vehicles start), given relative to the UGV by
+// The UAV follower (parameters `uav_follower` besides uav_pose_reference)
+// flies sim/uav along a `length_m` path at 3 m, fixed in the world from
+// station 10 (where both vehicles start), given relative to the UGV by
 // sim/uav_tracker; the UGV's odometry (`ugv_params`) places both; a
 // `drive_mps` > 0 drives the UGV along underneath.
-std::string uav_deployment(int domain, double duration_s, const std::string& ugv_params,
-                           double drive_mps) {
+std::string uav_deployment(int domain, double duration_s, const std::string& ugv_params, double drive_mps,
+                           const std::string& uav_follower, double length_m = 12.0) {
   std::ostringstream y;
   y << deployment_head(domain, duration_s, ugv_params);
   if (drive_mps > 0.0) {
@@ -228,7 +231,7 @@ std::string uav_deployment(int domain, double duration_s, const std::string& ugv
       << "}, remap: {cmd_vel: ugv/cmd_vel}}\n";
   }
   y << "      - name: feeder\n        type: test/follower_path_feeder\n"
-    << "        params: {kind: uav, length_m: 12, height_m: 3, x0_m: 10}\n"
+    << "        params: {kind: uav, length_m: " << length_m << ", height_m: 3, x0_m: 10}\n"
     << "        remap: {odometry: sim/ugv/ground_truth, path: uav/path}\n"
     << "      - name: uav\n        type: sim/uav\n"
     << "        params: {world: " << flisp::test::source_path("config/worlds/straight.yaml") << "}\n"
@@ -237,7 +240,7 @@ std::string uav_deployment(int domain, double duration_s, const std::string& ugv
     << "        remap: {ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,\n"
     << "                relative_pose: uav/relative_pose}\n"
     << "      - name: uav_follower\n        type: uav/trajectory_follower\n"
-    << "        params: {uav_pose_reference: ugv_base}\n"
+    << "        params: {uav_pose_reference: ugv_base, " << uav_follower << "}\n"
     << "        remap: {path: uav/path, ugv_odometry: ugv/odom, uav_pose: uav/relative_pose,\n"
     << "                setpoint: uav/setpoint, trajectory: uav/trajectory}\n"
     << recorder("uav/trajectory");
@@ -337,6 +340,9 @@ TEST_CASE("ugv/trajectory_follower holds with the reason when the path is BLOCKE
   CHECK(std::abs(truth.back().twist().linear().x()) < 0.05);  // braked to a stop
 }
 
+// The UAV flies its path on the spline's own timing, whatever the UGV does.
+constexpr const char* kFlyAlone = "sync: {enabled: false}";
+
 // The UAV flew the world-fixed path: along world x at y 0, z 3 m, to x 22 m;
 // body-frame setpoints at 20 Hz.
 void check_uav_flew_the_path() {
@@ -359,7 +365,7 @@ void check_uav_flew_the_path() {
 
 TEST_CASE("uav/trajectory_follower flies sim/uav along a path, the UAV given relative to the UGV",
           "[follower_component]") {
-  run(uav_deployment(68, 20.0, kNoDrift, 0.0), 20.0);
+  run(uav_deployment(68, 20.0, kNoDrift, 0.0, kFlyAlone), 20.0);
   std::lock_guard<std::mutex> lock(recorded().mutex);
   check_uav_flew_the_path();
 }
@@ -370,7 +376,7 @@ TEST_CASE("uav/trajectory_follower flies the path however far the UGV's odometry
   // underneath: its odometry is soon off by a metre. Paths and the UAV are
   // both placed with it, so the error cancels.
   run(uav_deployment(174, 20.0, "seed: 3, odometry: {encoder_scale_error: 0.1}, imu: {gyro_bias_rps: 0.02}",
-                     0.5),
+                     0.5, kFlyAlone),
       20.0);
   std::lock_guard<std::mutex> lock(recorded().mutex);
   const auto& odometry = recorded().ugv_odometry;
@@ -389,6 +395,76 @@ TEST_CASE("uav/trajectory_follower flies the path however far the UGV's odometry
   INFO("UGV travelled " << t.x() - 10.0 << " m, odometry off by " << drift << " m");
   CHECK(drift > 0.5);
   check_uav_flew_the_path();
+}
+
+// How far the UAV was ahead of the UGV along the path (world x, the straight
+// world's axis), least and most, from `settle_s` on.
+struct AlongTrack {
+  double min_m = 1e9, max_m = -1e9;
+};
+AlongTrack uav_ahead_of_ugv(double settle_s) {
+  const auto& ugv = recorded().ugv_truth;
+  const auto& uav = recorded().uav_truth;
+  AlongTrack along;
+  std::size_t j = 0;
+  for (const auto& a : uav) {
+    while (j < ugv.size() && core::stamp_of(ugv[j]) < core::stamp_of(a)) ++j;
+    if (j == ugv.size()) break;
+    if (core::stamp_of(ugv[j]) != core::stamp_of(a) ||
+        seconds_of(a.header()) - seconds_of(uav.front().header()) < settle_s) {
+      continue;
+    }
+    const double ahead = a.pose().position().x() - ugv[j].pose().position().x();
+    along.min_m = std::min(along.min_m, ahead);
+    along.max_m = std::max(along.max_m, ahead);
+  }
+  return along;
+}
+
+// The UAV's lead over the UGV driving `drive_mps` underneath along a 30 m
+// path, from 3 s on; the UAV must stay on the path (y 0, z 3 m) either way.
+AlongTrack fly_over_driving_ugv(int domain, double drive_mps, const std::string& uav_follower) {
+  run(uav_deployment(domain, 20.0, kNoDrift, drive_mps, uav_follower, 30.0), 20.0);
+  std::lock_guard<std::mutex> lock(recorded().mutex);
+  const auto& ugv = recorded().ugv_truth;
+  REQUIRE(ugv.size() > 100);
+  const double travelled = ugv.back().pose().position().x() - ugv.front().pose().position().x();
+  CHECK(travelled > 0.75 * drive_mps * 20.0);
+  double deviation = 0.0;
+  for (const auto& o : recorded().uav_truth) {
+    deviation = std::max({deviation, std::abs(o.pose().position().y()), std::abs(o.pose().position().z() - 3.0)});
+  }
+  CHECK(deviation < 0.2);
+  const AlongTrack along = uav_ahead_of_ugv(3.0);
+  WARN(uav_follower << ", UGV at " << drive_mps << " m/s for " << travelled << " m: the UAV ahead of it by "
+                    << along.min_m << " .. " << along.max_m << " m after 3 s");
+  return along;
+}
+
+TEST_CASE("uav/trajectory_follower keeps the UAV level with the UGV driving 1 m/s underneath",
+          "[follower_component]") {
+  const AlongTrack along = fly_over_driving_ugv(175, 1.0, "sync: {enabled: true}");
+  CHECK(along.min_m > -1.0);
+  CHECK(along.max_m < 1.0);
+}
+
+TEST_CASE("uav/trajectory_follower without sync falls behind the UGV driving 1 m/s",
+          "[follower_component]") {
+  // Replanned every 0.1 s from the commanded state, the spline's own timing
+  // stays under about 1 m/s on the 1 m legs.
+  CHECK(fly_over_driving_ugv(176, 1.0, kFlyAlone).min_m < -2.0);
+}
+
+TEST_CASE("uav/trajectory_follower keeps the UAV level with the UGV driving 0.5 m/s underneath",
+          "[follower_component]") {
+  const AlongTrack along = fly_over_driving_ugv(177, 0.5, "sync: {enabled: true}");
+  CHECK(along.min_m > -1.0);
+  CHECK(along.max_m < 1.0);
+}
+
+TEST_CASE("uav/trajectory_follower without sync runs ahead of the UGV driving 0.5 m/s",
+          "[follower_component]") {
+  CHECK(fly_over_driving_ugv(178, 0.5, kFlyAlone).max_m > 2.0);
 }
 
 }  // namespace

@@ -8,7 +8,10 @@
 // UAV's body frame; it holds when the path says stop or an input is stale.
 // `uav_pose` is either in odom, or the UAV relative to the UGV's base_link (the
 // gimbal tracker's estimate; sim/uav_tracker in simulation), composed with the
-// UGV odometry nearest its stamp. docs/components/trajectory_follower.md.
+// UGV odometry nearest its stamp. With `sync` the reference is not timed by
+// the spline alone but kept level with the UGV along the path
+// (progress_sync.h). docs/components/trajectory_follower.md.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -17,6 +20,8 @@
 #include "components/controllers/component/follower_messages.h"
 #include "components/controllers/component/nearest_stamp.h"
 #include "components/controllers/hold_decision.h"
+#include "components/controllers/path_progress.h"
+#include "components/controllers/progress_sync.h"
 #include "components/controllers/uav_pd_controller.h"
 #include "components/controllers/uav_state_in_odom.h"
 #include "components/trajectory/bspline_trajectory.h"
@@ -42,6 +47,8 @@ struct UavFollowerParams {
   double k_curv = 8.0;
   double p_curv = 1.5;
   UavControllerParams controller;
+  bool sync_enabled = true;
+  ProgressSyncParams sync;
   double trajectory_period_s = 0.5;
   double trajectory_step_s = 0.5;
   std::string uav_pose_reference = "odom";  ///< odom | ugv_base
@@ -85,6 +92,20 @@ struct UavFollowerParams {
     d.field("gains.kd", controller.kd, "velocity error -> velocity").range(0.0, 5.0);
     d.field("gains.kp_yaw", controller.kp_yaw, "yaw error -> yaw rate [1/s]").range(0.0, 20.0);
     d.field("track_yaw", controller.track_yaw, "turn to the direction of flight (false: keep the yaw)");
+    d.field("sync.enabled", sync_enabled,
+            "keep the reference level with the UGV along the path (false: the spline's own timing, "
+            "for a UAV flying alone)");
+    d.field("sync.lead_window_m", sync.lead_window_m,
+            "the reference stops this far ahead of its target lead, and catches up fastest this far "
+            "behind [m]")
+        .range(0.05, 20.0);
+    d.field("sync.target_lead_m", sync.target_lead_m,
+            "where the reference belongs along the path, ahead of the UGV's base_link [m]")
+        .range(-20.0, 20.0);
+    d.field("sync.catch_up_rate", sync.catch_up_rate,
+            "largest rate of the spline's time when behind (within the trajectory limits); 1: never "
+            "faster than the spline's own timing")
+        .range(1.0, 5.0);
     d.field("trajectory_period_s", trajectory_period_s, "how often the trajectory is published [s]")
         .range(0.05, 60.0);
     d.field("trajectory_step_s", trajectory_step_s, "sample spacing of the published trajectory [s]")
@@ -157,10 +178,38 @@ class UavTrajectoryFollower : public core::Component {
     return m;
   }
 
-  // The state a new plan starts from: the commanded one while tracking,
+  // Moves the reference's time tau on to now at the rate set at the last tick.
+  void advance_reference() {
+    const core::TimeNs now = clock().now();
+    tau_ = std::min(tau_ + rate_ * core::ns_to_seconds(now - reference_time_), trajectory_->duration_s());
+    reference_time_ = now;
+  }
+
+  // The rate of tau from the reference's lead over the UGV along the path;
+  // 1 without sync or where the path has no horizontal extent. Without UGV
+  // odometry the UGV's progress is unknown: the reference waits (0).
+  double sync_rate() {
+    if (!params_.sync_enabled || !progress_.usable()) return 1.0;
+    const auto ugv = ugv_odometry_.latest_before(clock().now());
+    if (!ugv) {
+      if (!sync_blind_) log().warn("sync: no UGV odometry, the reference waits");
+      sync_blind_ = true;
+      return 0.0;
+    }
+    sync_blind_ = false;
+    const trajectory::TrajectoryState reference = trajectory_->sample(tau_);
+    const Eigen::Vector3d ugv_position = isometry_of(ugv->pose()).translation();
+    const double lead = progress_.arc_length_of(reference.position) - progress_.arc_length_of(ugv_position);
+    return rate_within_limits(progress_rate(lead, params_.sync), reference,
+                              {params_.max_speed_mps, params_.max_accel_mps2});
+  }
+
+  // The state a new plan starts from: the commanded one while tracking (the
+  // spline's own at tau, not scaled by the rate: the new spline is passed at
+  // the same rate, so the reference's velocity goes on without a jump),
   // otherwise the UAV's own, at rest in acceleration; none without either.
   std::optional<trajectory::TrajectoryState> commanded_state() const {
-    if (trajectory_ && !holding_) return trajectory_->sample(age_s(trajectory_start_));
+    if (trajectory_ && !holding_) return trajectory_->sample(tau_);
     const std::optional<UavState> measured = measure().state;
     if (!measured) return std::nullopt;
     trajectory::TrajectoryState state;
@@ -189,10 +238,11 @@ class UavTrajectoryFollower : public core::Component {
                  params_.odom_frame + "'";
       return trajectory_.reset();
     }
+    if (trajectory_ && !holding_) advance_reference();
     const std::optional<trajectory::TrajectoryState> start = commanded_state();
     if (!start) return;
-    const std::vector<Eigen::Vector3d> ahead =
-        trajectory::path_ahead(positions_in(path, odom_from_path), start->position, params_.min_gap_m);
+    const std::vector<Eigen::Vector3d> in_odom = positions_in(path, odom_from_path);
+    const std::vector<Eigen::Vector3d> ahead = trajectory::path_ahead(in_odom, start->position, params_.min_gap_m);
     if (ahead.empty()) return trajectory_.reset();
     trajectory::BSplineOptions options;
     options.limits = {params_.max_speed_mps, params_.max_accel_mps2};
@@ -201,7 +251,10 @@ class UavTrajectoryFollower : public core::Component {
     auto spline = std::make_unique<trajectory::BSplineTrajectory>(*start, ahead, options);
     if (!spline->within_limits()) log().warn("B-spline time scaling did not reach the limits");
     trajectory_ = std::move(spline);
-    trajectory_start_ = clock().now();
+    progress_ = PathProgress(in_odom);
+    tau_ = 0.0;
+    reference_time_ = clock().now();
+    rate_ = sync_rate();
     holding_ = false;
   }
 
@@ -224,12 +277,15 @@ class UavTrajectoryFollower : public core::Component {
     hold_note_ = reason;
     if (!reason.empty()) {
       holding_ = true;
+      reference_time_ = clock().now();  // tau does not run on while holding
       setpoint.hold(true);
       setpoint.reason(reason);
       return setpoint_out_.publish(std::move(setpoint));
     }
+    advance_reference();
+    rate_ = sync_rate();
     const UavCommand command =
-        uav_command(trajectory_->sample(age_s(trajectory_start_)), *measured.state, params_.controller);
+        uav_command(at_rate(trajectory_->sample(tau_), rate_), *measured.state, params_.controller);
     // From odom into the UAV's body: right in the world however far odom has
     // drifted from it, since the UAV turns it by its own yaw.
     const Eigen::Vector3d linear = odom_to_body_velocity(command.linear, measured.state->yaw_rad);
@@ -242,8 +298,9 @@ class UavTrajectoryFollower : public core::Component {
 
   void publish_trajectory() {
     if (!trajectory_ || holding_) return;
-    trajectory_out_.publish(
-        trajectory_path(*trajectory_, params_.trajectory_step_s, params_.odom_frame, trajectory_start_));
+    // Stamped as if tau went on at the spline's own pace from the last tick.
+    trajectory_out_.publish(trajectory_path(*trajectory_, params_.trajectory_step_s, params_.odom_frame,
+                                            reference_time_ - core::seconds_to_ns(tau_)));
   }
 
   UavFollowerParams params_;
@@ -255,7 +312,11 @@ class UavTrajectoryFollower : public core::Component {
   std::optional<core::TimeNs> last_path_;
   std::string problem_;
   std::unique_ptr<trajectory::Trajectory> trajectory_;
-  core::TimeNs trajectory_start_ = 0;
+  PathProgress progress_{{}};       ///< the trajectory's path in odom, to measure progress along it
+  double tau_ = 0.0;                ///< the reference's time on trajectory_ [s]
+  double rate_ = 1.0;               ///< d tau / dt since reference_time_
+  core::TimeNs reference_time_ = 0; ///< when tau_ was last moved on
+  bool sync_blind_ = false;         ///< sync without UGV odometry (logged once)
   bool holding_ = true;
   std::string hold_note_;
 };
