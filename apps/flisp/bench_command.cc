@@ -1,10 +1,11 @@
-// flisp bench transport|ugv|sim|uav ...: the benchmarks of tests/bench/ and, for
-// sim and uav, apps/flisp/sim_bench.cc and apps/flisp/uav_bench.cc. Internal:
+// flisp bench transport|ugv|sim|uav|mission ...: the benchmarks of tests/bench/ and,
+// for sim, uav and mission, apps/flisp/sim_bench.cc, uav_bench.cc, mission_bench.cc. Internal:
 // `bench transport --role sink|raw-sink` runs that benchmark's child process.
 #include <atomic>
 #include <iostream>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/mission_bench.h"
 #include "apps/flisp/number_option.h"
 #include "apps/flisp/sim_bench.h"
 #include "apps/flisp/signals.h"
@@ -21,6 +22,7 @@ const char* kUsage =
     "       flisp bench ugv [--frames N]\n"
     "       flisp bench sim [--frames N] [--world FILE]\n"
     "       flisp bench uav [--frames N]\n"
+    "       flisp bench mission [--world FILE] [--duration S] [--domain N] [--quick]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -87,8 +89,9 @@ int bench_command(const Args& args) {
   if (args[0] == "ugv") return ugv_bench(args);
   if (args[0] == "sim") return sim_bench(args);
   if (args[0] == "uav") return uav_bench(args);
+  if (args[0] == "mission") return mission_bench(args);
   if (args[0] != "transport") {
-    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav\n\n"
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav, mission\n\n"
               << kUsage;
     return kExitUsage;
   }

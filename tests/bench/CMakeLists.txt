@@ -18,3 +18,7 @@ add_test(NAME bench_uav_quick COMMAND flisp bench uav --frames 500)
 set_tests_properties(bench_uav_quick PROPERTIES TIMEOUT 120 LABELS bench
   ENVIRONMENT "FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   PASS_REGULAR_EXPRESSION "bench uav: complete, 500 cycles, 6 scenarios")
+add_test(NAME bench_mission_quick COMMAND flisp bench mission --quick --domain 93)
+set_tests_properties(bench_mission_quick PROPERTIES TIMEOUT 300 LABELS "bench;mission"
+  ENVIRONMENT "FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+  PASS_REGULAR_EXPRESSION "bench mission: complete")

@@ -7,15 +7,12 @@ flisp_test(mission_monitor_test
     mission_output_test.cc
   LIBS flisp_mission_monitor LABELS mission)
 
-add_library(flisp_json_reader STATIC json_reader.cc)
-target_include_directories(flisp_json_reader PUBLIC ${PROJECT_SOURCE_DIR})
-
 flisp_test(mission_monitor_end_test
   SOURCES monitor_end_test.cc
-  LIBS flisp_json_reader flisp_test_support LABELS mission integration TIMEOUT 600)
+  LIBS flisp_core flisp_test_support LABELS mission integration TIMEOUT 600)
 add_dependencies(mission_monitor_end_test flisp)
 
 flisp_test(mission_monitor_mission_test
   SOURCES mission_run_test.cc
-  LIBS flisp_json_reader flisp_test_support LABELS mission integration sim TIMEOUT 600)
+  LIBS flisp_core flisp_test_support LABELS mission integration sim TIMEOUT 600)
 add_dependencies(mission_monitor_mission_test flisp)

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "tests/mission_monitor/json_reader.h"
+#include "core/json_reader.h"
 #include "tests/support/child_process.h"
 
 namespace {
 
 using flisp::test::ChildProcess;
-using flisp::test::JsonNode;
+using flisp::core::JsonNode;
 using namespace std::chrono_literals;
 
 std::string read_file(const std::string& path) {
@@ -82,7 +82,7 @@ TEST_CASE("the monitor ends the closed-loop mission when the UGV is at the end")
   REQUIRE(status == 0);
   CHECK(run.output().find("ends the process: the UGV reached station") != std::string::npos);
 
-  const JsonNode s = flisp::test::parse_json(read_file(dir + "/summary.json"));
+  const JsonNode s = flisp::core::parse_json(read_file(dir + "/summary.json"));
   INFO(read_file(dir + "/summary.json"));
   CHECK(s.at("world.name").text == "straight");
   CHECK(s.at("world.length_m").number == 120.0);

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "tests/mission_monitor/json_reader.h"
+#include "core/json_reader.h"
 #include "tests/support/child_process.h"
 
 namespace {
@@ -62,7 +62,7 @@ std::string tiny_deployment(const std::string& dir, int domain, bool idle) {
 }
 
 void check_summary(const std::string& dir) {
-  const flisp::test::JsonNode summary = flisp::test::parse_json(read_file(dir + "/summary.json"));
+  const flisp::core::JsonNode summary = flisp::core::parse_json(read_file(dir + "/summary.json"));
   CHECK(summary.at("outcome.reason").text == "max_duration");
   CHECK(summary.at("outcome.exit_status").number == 81);
   CHECK(summary.at("world.name").text == "straight");

@@ -1,10 +1,10 @@
-#include "tests/mission_monitor/json_reader.h"
+#include "core/json_reader.h"
 
 #include <cctype>
 #include <cstdlib>
 #include <stdexcept>
 
-namespace flisp::test {
+namespace flisp::core {
 
 namespace {
 
@@ -135,4 +135,4 @@ const JsonNode& JsonNode::at(const std::string& path) const {
 
 JsonNode parse_json(const std::string& text) { return Parser(text).document(); }
 
-}  // namespace flisp::test
+}  // namespace flisp::core

@@ -1,4 +1,5 @@
-// Reads the JSON the mission monitor writes, for the tests to look fields up:
+// Reads JSON documents (the mission monitor's summary, for its tests and
+// `flisp bench mission`) to look fields up:
 //   const JsonNode doc = parse_json(text);
 //   doc.at("planners.ugv.cycles").number
 // A small strict parser (objects, arrays, strings with simple escapes,
@@ -9,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace flisp::test {
+namespace flisp::core {
 
 struct JsonNode {
   enum class Kind { kNull, kBool, kNumber, kString, kArray, kObject };
@@ -27,4 +28,4 @@ struct JsonNode {
 
 JsonNode parse_json(const std::string& text);
 
-}  // namespace flisp::test
+}  // namespace flisp::core
