@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/flisp/number_option.h"
+#include "components/uav_planner/lintel_memory.h"
 #include "components/uav_planner/uav_planner.h"
 #include "tests/bench/bench_machine.h"
 #include "tests/uav_planner/sim_frames.h"
@@ -22,7 +23,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* kUsage =
-    "usage: flisp bench uav [--frames N] [--no-centreline]\n"
+    "usage: flisp bench uav [--frames N] [--no-centreline] [--lintel-memory]\n"
     "  the FLISP UAV planner on one thread over simulated OS1-64 sweeps (64 x 1024) of six\n"
     "  worlds (straight, people, left turn, consecutive curves, sluice gate both ways), four\n"
     "  stations each, with the UGV planner's path and tunnel centreline on each sweep (made\n"
@@ -33,7 +34,10 @@ const char* kUsage =
     "                   after 200 warm-up cycles. World files from the working directory or\n"
     "                   $FLISP_SOURCE_DIR.\n"
     "  --no-centreline  P_h from the UGV path (no centreline given), to compare with builds\n"
-    "                   that predate the centreline input\n";
+    "                   that predate the centreline input\n"
+    "  --lintel-memory  each cycle also recalls the lintel points of the earlier cycles of its\n"
+    "                   scenario into the sweep and remembers the sweep's own (a LintelMemory\n"
+    "                   per scenario, the sweeps' poses as odometry, 0.1 s a cycle), timed\n";
 
 constexpr double kTargetMedianMs = 0.1;
 constexpr int kWarmupCycles = 200;
@@ -76,7 +80,7 @@ std::string fixed(double value, int digits) {
   return text.str();
 }
 
-int run(uint64_t frames, bool centreline) {
+int run(uint64_t frames, bool centreline, bool lintel_memory) {
   std::vector<Sweep> sweeps;
   for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
     const Scenario& scenario = kScenarios[s];
@@ -89,6 +93,9 @@ int run(uint64_t frames, bool centreline) {
   const uav::UavPlannerParams params;
   uav::UavPlanner planner(params);
   const std::vector<Eigen::Vector3d> none;
+  const std::vector<Eigen::Vector3f> nothing_remembered;
+  std::vector<uav::LintelMemory> memories(std::size(kScenarios),
+                                          uav::LintelMemory(uav::LintelMemoryParams{}));
   std::vector<double> total_ms;
   std::map<std::string, std::vector<double>> stage_ms;
   std::vector<std::string> stage_order;
@@ -100,10 +107,15 @@ int run(uint64_t frames, bool centreline) {
   for (uint64_t i = 0; i < frames + kWarmupCycles; ++i) {
     const Sweep& sweep = sweeps[i % sweeps.size()];
     const ugv::CloudView view = sweep.frame.view();
+    uav::LintelMemory& memory = memories[sweep.scenario];
+    const Eigen::Isometry3d& odom_from_lidar = sweep.frame.world_from_lidar;
+    const double time_s = 0.1 * static_cast<double>(i);
     const auto start = Clock::now();
     const uav::UavPlan plan =
         planner.plan(sweep.frame.ugv.path_m, centreline ? sweep.frame.ugv.centreline_m : none, view,
-                     Eigen::Vector3d::UnitZ());
+                     Eigen::Vector3d::UnitZ(),
+                     lintel_memory ? memory.recall(odom_from_lidar, time_s) : nothing_remembered);
+    if (lintel_memory) memory.remember(plan.lintel_points_m, odom_from_lidar, time_s);
     const double elapsed = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (i < kWarmupCycles) continue;
     total_ms.push_back(elapsed);
@@ -128,7 +140,10 @@ int run(uint64_t frames, bool centreline) {
             << " worlds x 4 stations), " << frames << " cycles on one thread after "
             << kWarmupCycles << " warm-up cycles; per cycle: uav::UavPlanner::plan() on the UGV "
             << "planner's path" << (centreline ? ", its centreline" : " (no centreline)")
-            << " and the sweep\n\n"
+            << " and the sweep"
+            << (lintel_memory ? ", with the lintel points remembered (recall and remember timed)"
+                              : "")
+            << "\n\n"
             << "| measure | median | p99 | max |\n|---|---|---|---|\n"
             << "| cycle | " << fixed(median, 4) << " ms | " << fixed(quantile(total_ms, 0.99), 4)
             << " ms | " << fixed(*std::max_element(total_ms.begin(), total_ms.end()), 4) << " ms |\n";
@@ -164,12 +179,15 @@ int run(uint64_t frames, bool centreline) {
 int uav_bench(const Args& args) {
   uint64_t frames = 5000;
   bool centreline = true;
+  bool lintel_memory = false;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::cout << kUsage;
       return kExitOk;
     } else if (args[i] == "--no-centreline") {
       centreline = false;
+    } else if (args[i] == "--lintel-memory") {
+      lintel_memory = true;
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
       const std::string& text = args[++i];
       if (!parse_number(text, 100'000'000, frames) || frames < 1) {
@@ -182,7 +200,7 @@ int uav_bench(const Args& args) {
     }
   }
   try {
-    return run(frames, centreline);
+    return run(frames, centreline, lintel_memory);
   } catch (const std::exception& error) {
     std::cerr << "flisp bench uav: " << error.what() << "\n";
     return kExitFailure;

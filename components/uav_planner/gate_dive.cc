@@ -53,10 +53,12 @@ PathPosition locate(const ReferencePaths& reference, const std::vector<Eigen::Ve
 }  // namespace
 
 void plan_gate_dive(const ReferencePaths& reference,
-                           const std::vector<CorridorPoint>& corridor_points,
-                           const SafetyParams& safety, const GateParams& gate,
-                           std::vector<Eigen::Vector3d>& waypoints, GateDive& out) {
+                    const std::vector<CorridorPoint>& corridor_points, std::size_t first_remembered,
+                    const SafetyParams& safety, const GateParams& gate,
+                    std::vector<Eigen::Vector3d>& waypoints, GateDive& out,
+                    std::vector<Eigen::Vector3f>& cloud_lintel) {
   out = GateDive{};
+  cloud_lintel.clear();
   const Eigen::Vector3d& up = reference.up;
   const std::vector<ReferencePoint>& ref = reference.points;
   double lowest_floor_u = std::numeric_limits<double>::infinity();
@@ -69,13 +71,19 @@ void plan_gate_dive(const ReferencePaths& reference,
   std::vector<LintelPoint> lintel, below;
   const double clearance = safety.r_safe_m + gate.dive_margin_m;
   const double lowest_relevant = safety.min_flight_height_m - safety.r_safe_m;
-  for (const CorridorPoint& c : corridor_points) {
+  for (std::size_t k = 0; k < corridor_points.size(); ++k) {
+    const CorridorPoint& c = corridor_points[k];
     const Eigen::Vector3d q = c.point.cast<double>();
     if (q.dot(up) - lowest_floor_u < lowest_relevant) continue;  // cheap pre-test
     const PathPosition at = locate(reference, waypoints, q, static_cast<std::size_t>(c.segment));
     if (at.horizontal_m <= safety.corridor_radius_m && at.height_m >= gate.lintel_min_height_m &&
         at.height_m < at.waypoint_height_m + clearance) {
       lintel.push_back({at.station_m, at.height_m});
+      if (k < first_remembered) {
+        cloud_lintel.push_back(c.point);
+      } else {
+        ++out.remembered_lintel_points;
+      }
     } else if (at.horizontal_m <= safety.r_safe_m && at.height_m >= lowest_relevant) {
       below.push_back({at.station_m, at.height_m});
     }

@@ -19,6 +19,8 @@ namespace flisp::uav {
 
 struct GateDive {
   std::size_t lintel_points = 0;     ///< corridor points taken as a lintel
+  /// Of them, points a LintelMemory recalled (lintel_memory.h) rather than the cloud's.
+  std::size_t remembered_lintel_points = 0;
   std::size_t dived_waypoints = 0;   ///< waypoints lowered (descent, under, climb)
   double lowest_lintel_height_m = 0.0;  ///< above the floor; 0 when no lintel
   double lowest_waypoint_height_m = 0.0;  ///< above the floor, after the dive
@@ -33,9 +35,14 @@ struct GateDive {
 /// the lowest flight height. A spot under a lintel that is itself within r_safe of
 /// a point (a pillar rather than an opening) is not dived to; the optimiser then
 /// handles it, and the final check blocks the path when nothing clears it.
+///
+/// `corridor_points` from index `first_remembered` on were recalled from a
+/// LintelMemory, the ones before it are the cloud's; the cloud's own lintel
+/// points go to `cloud_lintel` (cleared first), for the memory to keep.
 void plan_gate_dive(const ReferencePaths& reference,
-                           const std::vector<CorridorPoint>& corridor_points,
-                           const SafetyParams& safety, const GateParams& gate,
-                           std::vector<Eigen::Vector3d>& waypoints, GateDive& out);
+                    const std::vector<CorridorPoint>& corridor_points, std::size_t first_remembered,
+                    const SafetyParams& safety, const GateParams& gate,
+                    std::vector<Eigen::Vector3d>& waypoints, GateDive& out,
+                    std::vector<Eigen::Vector3f>& cloud_lintel);
 
 }  // namespace flisp::uav

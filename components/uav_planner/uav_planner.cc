@@ -15,6 +15,14 @@ namespace {
 // Cells of the path grid: fine enough that its reach rounds up by at most 0.7 m.
 constexpr double kGridCellM = 1.0;
 
+// Remembered lintel points as an unorganized cloud, read in place.
+ugv::CloudView remembered_view(const std::vector<Eigen::Vector3f>& points) {
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "x, y, z packed");
+  constexpr std::size_t kStep = sizeof(Eigen::Vector3f);
+  return ugv::CloudView::interleaved(points.data(), kStep, kStep * points.size(), 0, sizeof(float),
+                                     2 * sizeof(float), 1, points.size(), false);
+}
+
 // The final check: every constraint the stages promise, on the finished path.
 std::string check_constraints(const ReferencePaths& reference, const std::vector<Eigen::Vector3d>& path,
                               const UavPlannerParams& params, double min_clearance_m) {
@@ -57,7 +65,7 @@ UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
              const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
              const Eigen::Vector3d& up, const UavPlannerParams& params) {
   UavWorkspace workspace;
-  return plan_with(ugv_path, centreline, cloud, up, params, workspace);
+  return plan_with(ugv_path, centreline, cloud, up, {}, params, workspace);
 }
 
 UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
@@ -67,8 +75,8 @@ UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView&
 
 UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
                   const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
-                  const Eigen::Vector3d& up, const UavPlannerParams& params,
-                  UavWorkspace& workspace) {
+                  const Eigen::Vector3d& up, const std::vector<Eigen::Vector3f>& remembered_lintel,
+                  const UavPlannerParams& params, UavWorkspace& workspace) {
   UavPlan plan;
   ugv::ScopedStageTimer total(plan.timings, "total");
   {
@@ -133,10 +141,20 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
     plan.non_finite_points = scan.non_finite;
     plan.corridor_rows_skipped = scan.rows_skipped;
     plan.corridor_points = workspace.corridor.size();
+    if (!remembered_lintel.empty()) {
+      // The same corridor test as the cloud's points, on the remembered ones as
+      // an unorganized cloud; they follow the cloud's in E.
+      gather_corridor_points(remembered_view(remembered_lintel), workspace.grid, reference.up, band,
+                             workspace.remembered);
+      workspace.corridor.insert(workspace.corridor.end(), workspace.remembered.begin(),
+                                workspace.remembered.end());
+      plan.remembered_points = workspace.remembered.size();
+    }
   }
   {
     ugv::ScopedStageTimer timer(plan.timings, "gate");
-    plan_gate_dive(reference, workspace.corridor, safety, params.gate, waypoints, plan.gate);
+    plan_gate_dive(reference, workspace.corridor, plan.corridor_points, safety, params.gate,
+                   waypoints, plan.gate, plan.lintel_points_m);
   }
   {
     ugv::ScopedStageTimer timer(plan.timings, "neighbours");
@@ -167,6 +185,10 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
     summary << "; gate dive under a lintel " << plan.gate.lowest_lintel_height_m
             << " m above the floor, stations " << plan.gate.first_station_m << "-"
             << plan.gate.last_station_m << " m";
+    if (plan.gate.remembered_lintel_points > 0) {
+      summary << ", " << plan.gate.remembered_lintel_points << " of " << plan.gate.lintel_points
+              << " lintel points remembered";
+    }
   }
   if (plan.centreline_points > 0) {
     summary << "; P_h from the centreline at " << plan.centreline_points << " of " << plan.path_m.size()
@@ -185,7 +207,14 @@ UavPlanner::UavPlanner(const UavPlannerParams& params) : params_(params) {
 UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path,
                          const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
                          const Eigen::Vector3d& up) {
-  return plan_with(ugv_path, centreline, cloud, up, params_, workspace_);
+  return plan_with(ugv_path, centreline, cloud, up, {}, params_, workspace_);
+}
+
+UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path,
+                         const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
+                         const Eigen::Vector3d& up,
+                         const std::vector<Eigen::Vector3f>& remembered_lintel) {
+  return plan_with(ugv_path, centreline, cloud, up, remembered_lintel, params_, workspace_);
 }
 
 UavPlan UavPlanner::plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,

@@ -3,9 +3,11 @@
 //
 // Stages (docs/uav_planner.md): reference paths P_lowest and P_h (from the tunnel
 // centreline when given), the initial path
-// of eq. (25), the corridor points, the sluice-gate dive and recovery, the
-// per-segment obstacle search, the dynamic-sampling optimisation of eq. (26)-(35)
-// and a final check of every constraint.
+// of eq. (25), the corridor points (the cloud's, and the lintel points of earlier
+// frames when a LintelMemory recalls them: lintel_memory.h, our deviation), the
+// sluice-gate dive and recovery, the per-segment obstacle search, the
+// dynamic-sampling optimisation of eq. (26)-(35) and a final check of every
+// constraint.
 #pragma once
 
 #include <cstddef>
@@ -55,7 +57,13 @@ struct UavPlan {
   /// Why a centreline that was given was not used, e.g. "centreline point 3 is
   /// not finite"; "" when it was used or none was given.
   std::string centreline_problem;
+  /// Remembered lintel points given to the planner (lintel_memory.h) that lie in
+  /// the corridor: they join the obstacle set E with the cloud's own.
+  std::size_t remembered_points = 0;
   GateDive gate;
+  /// The lintel points the gate stage found in this cloud (LiDAR frame), for a
+  /// LintelMemory to keep; the remembered ones it used are not among them.
+  std::vector<Eigen::Vector3f> lintel_points_m;
   OptimizerReport optimizer;
   /// "input", "reference", "corridor", "gate", "neighbours", "optimise", "check",
   /// "total", in milliseconds.
@@ -67,6 +75,7 @@ struct UavWorkspace {
   ReferencePaths reference;
   PathGrid grid;
   std::vector<CorridorPoint> corridor;
+  std::vector<CorridorPoint> remembered;  ///< the remembered lintel points in the corridor
   SegmentNeighbours neighbours;
   OptimizerWorkspace optimizer;
 };
@@ -85,11 +94,16 @@ UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
 UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
              const Eigen::Vector3d& up, const UavPlannerParams& params);
 
-/// plan() with the caller's workspace (no allocation once it has grown).
+/// plan() with the caller's workspace (no allocation once it has grown) and
+/// `remembered_lintel`: lintel points of earlier frames in this frame's LiDAR
+/// frame (LintelMemory::recall(), lintel_memory.h; empty: the paper's per-scan
+/// planner). Those in the corridor are planned on as the cloud's own points: the
+/// gate stage dives under them, the optimiser and the final check keep r_safe
+/// from them.
 UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
                   const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
-                  const Eigen::Vector3d& up, const UavPlannerParams& params,
-                  UavWorkspace& workspace);
+                  const Eigen::Vector3d& up, const std::vector<Eigen::Vector3f>& remembered_lintel,
+                  const UavPlannerParams& params, UavWorkspace& workspace);
 
 /// One planner per stream of frames: validated parameters and a workspace.
 class UavPlanner {
@@ -101,6 +115,10 @@ class UavPlanner {
                const Eigen::Vector3d& up);
   UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path, const ugv::CloudView& cloud,
                const Eigen::Vector3d& up);
+  /// With the lintel points a LintelMemory recalled into this frame (plan_with()).
+  UavPlan plan(const std::vector<Eigen::Vector3d>& ugv_path,
+               const std::vector<Eigen::Vector3d>& centreline, const ugv::CloudView& cloud,
+               const Eigen::Vector3d& up, const std::vector<Eigen::Vector3f>& remembered_lintel);
   const UavPlannerParams& params() const { return params_; }
 
  private:

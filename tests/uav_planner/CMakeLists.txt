@@ -12,7 +12,11 @@ foreach(test_source ${uav_tests})
     LABELS uav_planner TIMEOUT 120)
 endforeach()
 
-# The uav/flisp_planner component hosted by the framework. DDS domains 110-114.
+# The uav/flisp_planner component hosted by the framework. DDS domains 110-114,
+# its lintel memory 187-188.
 flisp_test(uav_planner_component_test SOURCES component/uav_planner_component_test.cc
   LIBS flisp_runtime flisp_test_support flisp_uav_sim_frames LABELS uav_planner TIMEOUT 120)
 flisp_link_components(uav_planner_component_test)
+flisp_test(uav_lintel_memory_component_test SOURCES component/lintel_memory_component_test.cc
+  LIBS flisp_runtime flisp_test_support flisp_uav_sim_frames LABELS uav_planner TIMEOUT 120)
+flisp_link_components(uav_lintel_memory_component_test)

@@ -1,27 +1,24 @@
-// What uav/flisp_planner says once rather than every cycle: a count that comes
-// with each frame is noted when it first appears and again only when it changes
-// materially; a condition (where P_h came from) is noted when it changes.
+// What uav/flisp_planner says once rather than every cycle (the status of each
+// cycle carries the details): a kind of condition the first time it occurs
+// (clouds with points without a return, which an organized scan always has in
+// varying numbers; the lintel memory's odometry missing or stale), and a
+// condition (where P_h came from) when it changes.
 #pragma once
 
-#include <cstddef>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace flisp::uav {
 
-/// Decides when a per-frame count is worth saying: when it becomes non-zero, when
-/// it returns to zero, and when it has left [half, double] of the last said value.
-class CountNote {
+/// Decides when a kind of condition, named by `kind`, is worth saying: the
+/// first time it occurs, never again.
+class FirstNote {
  public:
-  bool worth_saying(std::size_t count) {
-    const bool say = !said_ ? count > 0
-                            : (count == 0) != (*said_ == 0) || 2 * count < *said_ || count > 2 * *said_;
-    if (say) said_ = count;
-    return say;
-  }
+  bool worth_saying(const std::string& kind) { return said_.insert(kind).second; }
 
  private:
-  std::optional<std::size_t> said_;
+  std::set<std::string> said_;
 };
 
 /// Decides when a condition, named by `key`, is worth saying: when it differs
