@@ -6,8 +6,9 @@
 #   build/apps/flisp run config/missions/tunnel.yaml --world config/worlds/left_turn.yaml
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3
 #   build/apps/flisp topic echo sim/ugv/progress --deployment config/missions/tunnel.yaml
-# Both vehicles start at station ${start} (the world's own start poses are
-# overridden), the UAV above the UGV. The UAV follower gets the UAV relative to
+# Both vehicles start where the world file says (ugv_start, uav_start; the UAV
+# above the UGV unless it says otherwise): the scenario's approach, e.g. the
+# sluice gate from the far side in sluice_gate_reverse.yaml. The UAV follower gets the UAV relative to
 # the UGV (sim/uav_tracker, the gimbal tracker's stand-in) and composes it with
 # the UGV's odometry, so it needs no world-to-odom offset.
 name: tunnel
@@ -21,7 +22,6 @@ arguments:
   seed: {default: "1", help: seed of every simulator noise source}
   duration: {default: "0", help: "the monitor ends the mission after this much simulated time, s (0 = never; exit 81)"}
   summary: {default: /tmp/flisp_mission.json, help: "JSON file the mission monitor writes its summary to"}
-  start: {default: "10", help: "start station of both vehicles, m; on the first straight segment"}
 clock: {mode: lockstep, topic: flisp/clock}
 transport:
   interfaces: [127.0.0.1]
@@ -39,7 +39,6 @@ processes:
         params:
           world: "${world}"
           seed: ${seed}
-          start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0}
         remap: {cmd_vel: ugv/cmd_vel, ground_truth: sim/ugv/ground_truth, odometry: ugv/odometry,
                 imu: os/imu, progress: sim/ugv/progress, centreline: sim/centreline,
                 collision: sim/ugv/collision}
@@ -53,7 +52,6 @@ processes:
         params:
           world: "${world}"
           seed: ${seed}
-          start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0, height_m: 3.0}
         remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth,
                 collision: sim/uav/collision}
       # The gimbal tracker's stand-in: the UAV relative to the UGV's body.
@@ -69,8 +67,8 @@ processes:
                 status: ugv/status}
       - name: uav_planner
         type: uav/flisp_planner
-        remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline, path: uav/path,
-                status: uav/status}
+        remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline,
+                odometry: ugv/odometry, path: uav/path, status: uav/status}
       # -------------------------------------------------------- controllers
       - name: ugv_follower
         type: ugv/trajectory_follower

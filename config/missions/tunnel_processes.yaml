@@ -17,7 +17,6 @@ arguments:
   seed: {default: "1", help: seed of every simulator noise source}
   duration: {default: "0", help: "the monitor ends the mission after this much simulated time, s (0 = never; exit 81)"}
   summary: {default: /tmp/flisp_mission.json, help: "JSON file the mission monitor writes its summary to"}
-  start: {default: "10", help: "start station of both vehicles, m; on the first straight segment"}
 clock: {mode: lockstep, topic: flisp/clock}
 transport:
   interfaces: [127.0.0.1]
@@ -34,7 +33,6 @@ processes:
         params:
           world: "${world}"
           seed: ${seed}
-          start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0}
         remap: {cmd_vel: ugv/cmd_vel, ground_truth: sim/ugv/ground_truth, odometry: ugv/odometry,
                 imu: os/imu, progress: sim/ugv/progress, centreline: sim/centreline,
                 collision: sim/ugv/collision}
@@ -48,7 +46,6 @@ processes:
         params:
           world: "${world}"
           seed: ${seed}
-          start: {override: true, station_m: ${start}, lateral_m: 0, heading_rad: 0, height_m: 3.0}
         remap: {setpoint: uav/setpoint, ground_truth: sim/uav/ground_truth,
                 collision: sim/uav/collision}
       # The gimbal tracker's stand-in: the UAV relative to the UGV's body.
@@ -74,8 +71,8 @@ processes:
     components:
       - name: uav_planner
         type: uav/flisp_planner
-        remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline, path: uav/path,
-                status: uav/status}
+        remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline,
+                odometry: ugv/odometry, path: uav/path, status: uav/status}
       - name: uav_follower
         type: uav/trajectory_follower
         params: {uav_pose_reference: ugv_base}
