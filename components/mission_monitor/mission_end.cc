@@ -1,5 +1,7 @@
 #include "components/mission_monitor/mission_end.h"
 
+#include <cmath>
+
 #include "components/mission_monitor/number_text.h"
 
 namespace flisp::mission {
@@ -18,8 +20,13 @@ const char* to_string(EndReason reason) {
   return "?";
 }
 
-MissionEnd::MissionEnd(const EndRule& rule, double world_length_m)
-    : rule_(rule), world_length_m_(world_length_m), end_station_m_(world_length_m - rule.margin_m) {}
+int travel_direction(double start_heading_rad) { return std::cos(start_heading_rad) >= 0.0 ? 1 : -1; }
+
+MissionEnd::MissionEnd(const EndRule& rule, double world_length_m, int direction)
+    : rule_(rule),
+      world_length_m_(world_length_m),
+      direction_(direction >= 0 ? 1 : -1),
+      end_station_m_(direction_ > 0 ? world_length_m - rule.margin_m : rule.margin_m) {}
 
 void MissionEnd::start(double t_s) {
   started_ = true;
@@ -30,7 +37,7 @@ void MissionEnd::start(double t_s) {
 void MissionEnd::progress(double t_s, double station_m) {
   if (!any_progress_) {
     progress_ref_station_m_ = station_m;  // the stall clock runs from the start
-  } else if (station_m >= progress_ref_station_m_ + rule_.stall_distance_m) {
+  } else if (along_m(progress_ref_station_m_, station_m) >= rule_.stall_distance_m) {
     progress_ref_s_ = t_s;
     progress_ref_station_m_ = station_m;
   }
@@ -41,10 +48,11 @@ void MissionEnd::progress(double t_s, double station_m) {
 std::optional<MissionOutcome> MissionEnd::check(double t_s) const {
   if (!started_) return std::nullopt;
   const double elapsed_s = t_s - start_s_;
-  if (any_progress_ && station_m_ >= end_station_m_) {
+  if (any_progress_ && along_m(end_station_m_, station_m_) >= 0.0) {
+    const double end_m = direction_ > 0 ? world_length_m_ : 0.0;
     return MissionOutcome{EndReason::kReachedEnd, kExitReachedEnd,
                           "the UGV reached station " + fixed(station_m_, 1) + " m (the end, " +
-                              fixed(world_length_m_, 1) + " m, less the " +
+                              fixed(end_m, 1) + " m, less the " +
                               fixed(rule_.margin_m, 1) + " m margin) after " +
                               fixed(elapsed_s, 1) + " s"};
   }

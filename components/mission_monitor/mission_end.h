@@ -32,10 +32,15 @@ struct MissionOutcome {
   std::string text;     ///< one sentence with the numbers
 };
 
+/// +1 when the UGV travels towards the world's end (stations increasing), -1
+/// towards station 0: the direction the world's ugv_start faces.
+int travel_direction(double start_heading_rad);
+
 class MissionEnd {
  public:
-  /// `world_length_m`: the tunnel's centreline length.
-  MissionEnd(const EndRule& rule, double world_length_m);
+  /// `world_length_m`: the tunnel's centreline length; `direction`: +1 the end
+  /// is the world's end, -1 it is station 0 (travel_direction()).
+  MissionEnd(const EndRule& rule, double world_length_m, int direction = 1);
 
   /// The mission's start, simulated time [s]: durations count from here.
   void start(double t_s);
@@ -46,12 +51,16 @@ class MissionEnd {
   std::optional<MissionOutcome> check(double t_s) const;
 
   double end_station_m() const { return end_station_m_; }
+  int direction() const { return direction_; }
+  /// Distance travelled towards the end from station `from_m` to station `to_m`.
+  double along_m(double from_m, double to_m) const { return direction_ * (to_m - from_m); }
   bool started() const { return started_; }
   double start_s() const { return start_s_; }
 
  private:
   EndRule rule_;
   double world_length_m_;
+  int direction_;
   double end_station_m_;
   bool started_ = false;
   double start_s_ = 0.0;

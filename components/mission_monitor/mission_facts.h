@@ -13,6 +13,7 @@ struct MissionFacts {
   std::string world_file;
   double world_length_m = 0.0;
   double end_station_m = 0.0;
+  int direction = 1;  ///< +1 towards the world's end, -1 towards station 0 (MissionEnd)
   MissionOutcome outcome;
   double sim_s = 0.0;   ///< simulated time from the start to the end
   double wall_s = 0.0;  ///< wall-clock time over the same span

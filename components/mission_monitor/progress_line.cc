@@ -57,11 +57,11 @@ std::vector<std::string> warnings(const MissionRecord& record) {
 
 }  // namespace
 
-ProgressView progress_view(MissionRecord& record, double end_station_m, double sim_s,
+ProgressView progress_view(MissionRecord& record, const MissionEnd& end, double sim_s,
                            double wall_s) {
   ProgressView view;
-  view.covered_m = record.station_m() - record.first_station_m();
-  view.total_m = end_station_m - record.first_station_m();
+  view.covered_m = end.along_m(record.first_station_m(), record.station_m());
+  view.total_m = end.along_m(record.first_station_m(), end.end_station_m());
   view.sim_s = sim_s;
   view.wall_s = wall_s;
   view.ugv_latency_s = record.planner(Vehicle::kUgv).take_window_median_s();

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "components/mission_monitor/mission_end.h"
 #include "components/mission_monitor/mission_record.h"
 
 namespace flisp::mission {
@@ -28,8 +29,9 @@ struct ProgressView {
 };
 
 /// The view of `record` now; takes the planners' latency windows (see
-/// PlannerCycles::take_window_median_s). `end_station_m`: where the mission ends.
-ProgressView progress_view(MissionRecord& record, double end_station_m, double sim_s,
+/// PlannerCycles::take_window_median_s). `end`: where the mission ends and which
+/// way the UGV travels.
+ProgressView progress_view(MissionRecord& record, const MissionEnd& end, double sim_s,
                            double wall_s);
 
 /// The line, without a newline; cut to `width` characters when width > 0.

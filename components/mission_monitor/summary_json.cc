@@ -122,8 +122,8 @@ Json cpu_json(const CpuShares& cpu) {
 
 Json summary_json(const MissionRecord& record, const MissionFacts& facts) {
   const RecordParams& params = record.params();
-  const double covered_m = record.station_m() - record.first_station_m();
-  const double total_m = facts.end_station_m - record.first_station_m();
+  const double covered_m = facts.direction * (record.station_m() - record.first_station_m());
+  const double total_m = facts.direction * (facts.end_station_m - record.first_station_m());
   const double pace = facts.sim_s / facts.wall_s;
   const bool interrupted = facts.outcome.reason == EndReason::kInterrupted;  // no status of ours
 

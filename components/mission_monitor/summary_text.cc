@@ -80,8 +80,8 @@ std::string cpu_text(const CpuShares& cpu) {
 }  // namespace
 
 std::string summary_text(const MissionRecord& record, const MissionFacts& facts) {
-  const double covered = record.station_m() - record.first_station_m();
-  const double total = facts.end_station_m - record.first_station_m();
+  const double covered = facts.direction * (record.station_m() - record.first_station_m());
+  const double total = facts.direction * (facts.end_station_m - record.first_station_m());
   const double pace = facts.sim_s / facts.wall_s;
   const RecordParams& params = record.params();
   const RunningStats& sep = record.separation();

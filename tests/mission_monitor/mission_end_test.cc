@@ -35,6 +35,34 @@ TEST_CASE("the mission ends at the end of the tunnel less the margin, with statu
                          "margin) after 49.0 s");
 }
 
+TEST_CASE("travelling towards station 0: the end is the margin, progress counts downwards") {
+  CHECK(travel_direction(0.0) == 1);
+  CHECK(travel_direction(3.14159) == -1);
+  CHECK(travel_direction(-2.0) == -1);
+  CHECK(travel_direction(1.5) == 1);
+  MissionEnd end(rule(), 120.0, -1);
+  CHECK(end.end_station_m() == 5.0);
+  CHECK(end.along_m(100.0, 40.0) == 60.0);
+  end.start(0.0);
+  end.progress(0.0, 100.0);
+  end.progress(8.0, 100.6);  // backwards: no progress
+  CHECK_FALSE(end.check(9.9));
+  CHECK(end.check(10.0)->reason == EndReason::kStalled);
+  MissionEnd down(rule(), 120.0, -1);
+  down.start(0.0);
+  down.progress(0.0, 100.0);
+  down.progress(8.0, 99.4);  // 0.6 m towards station 0: progress
+  CHECK_FALSE(down.check(10.0));
+  down.progress(90.0, 5.1);
+  CHECK_FALSE(down.check(90.0));
+  down.progress(91.0, 5.0);
+  const auto outcome = down.check(91.0);
+  REQUIRE(outcome);
+  CHECK(outcome->reason == EndReason::kReachedEnd);
+  CHECK(outcome->text == "the UGV reached station 5.0 m (the end, 0.0 m, less the 5.0 m "
+                         "margin) after 91.0 s");
+}
+
 TEST_CASE("no progress for stall_timeout_s ends it with status 82") {
   MissionEnd end(rule(), 120.0);
   end.start(0.0);

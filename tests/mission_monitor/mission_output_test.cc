@@ -91,7 +91,10 @@ TEST_CASE("json: nested, ordered, escaped, null for NaN") {
 
 TEST_CASE("the progress line: bar, distance, times, latencies, separation, warnings") {
   MissionRecord record = driven_record();
-  const ProgressView view = progress_view(record, 115.0, 20.0, 10.0);
+  EndRule rule;
+  rule.margin_m = 5.0;
+  const MissionEnd end(rule, 120.0);  // ends at station 115
+  const ProgressView view = progress_view(record, end, 20.0, 10.0);
   const std::string line = progress_line(view, 0);
   INFO(line);
   CHECK(line.rfind("[####................] 20.0/105.0 m 19%  sim 20.0 s  wall 10.0 s  pace 2.00x  "
@@ -101,7 +104,7 @@ TEST_CASE("the progress line: bar, distance, times, latencies, separation, warni
                             "wall at 12.0 s)"));
   CHECK(progress_line(view, 30).size() == 30);
   // The latency window was taken: the next line has none.
-  CHECK_THAT(progress_line(progress_view(record, 115.0, 21.0, 11.0), 0), Contains("ugv -  uav -"));
+  CHECK_THAT(progress_line(progress_view(record, end, 21.0, 11.0), 0), Contains("ugv -  uav -"));
 }
 
 TEST_CASE("the summary: JSON fields and the text lines") {

@@ -55,9 +55,9 @@ class MissionMonitor : public core::Component {
         params_(read_params()),
         world_(sim::load_world_parameter(kType, params_.world)),
         record_(params_.record, world_),
-        end_(params_.end, world_.end_station_m()),
+        end_(params_.end, world_.end_station_m(), travel_direction(world_.ugv_start.heading_rad)),
         terminal_(stdout_is_terminal()) {
-    if (end_.end_station_m() <= 0.0) {
+    if (params_.end.margin_m >= world_.end_station_m()) {
       throw core::ConfigError({}, core::cat(kType, ": parameter 'end.margin_m' = ",
                                             params_.end.margin_m, " is not shorter than world '",
                                             world_.name, "' (", world_.end_station_m(), " m)"));
@@ -189,7 +189,7 @@ class MissionMonitor : public core::Component {
 
   void show_line() {
     const ProgressView view =
-        progress_view(record_, end_.end_station_m(), sim_elapsed_s(), wall_elapsed_s());
+        progress_view(record_, end_, sim_elapsed_s(), wall_elapsed_s());
     if (terminal_) {
       std::cout << "\r" << progress_line(view, stdout_columns()) << "\x1b[K" << std::flush;
     } else {
@@ -207,6 +207,7 @@ class MissionMonitor : public core::Component {
     facts_.world_file = params_.world;
     facts_.world_length_m = world_.end_station_m();
     facts_.end_station_m = end_.end_station_m();
+    facts_.direction = end_.direction();
     facts_.outcome = outcome;
     facts_.sim_s = end_.started() ? sim_elapsed_s() : 0.0;
     facts_.wall_s = end_.started() ? wall_elapsed_s() : 0.0;
