@@ -3,7 +3,7 @@
 #   bash setup.sh run    install what is needed, build, run the main job
 #   bash setup.sh test   install what is needed, build, run the whole test suite
 #   bash setup.sh build  install and build only
-# Extra arguments after `run` go to `flisp launch`.
+# Extra arguments after `run` go to the mission (`--world FILE`, `--realtime`, ...).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -43,7 +43,7 @@ case "${1:-}" in
     shift
     install_packages
     build
-    exec "$BUILD_DIR/apps/flisp" launch config/deployments/demo.yaml "$@"
+    exec "$BUILD_DIR/apps/flisp" run config/missions/tunnel.yaml "$@"
     ;;
   test)
     install_packages
