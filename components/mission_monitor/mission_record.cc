@@ -35,28 +35,30 @@ void MissionRecord::offer_clearance(Vehicle v, const Eigen::Vector3d& point, dou
 }
 
 void MissionRecord::ugv_pose(double t_s, const Eigen::Vector3d& position, double speed_mps) {
-  has_ugv_pose_ = true;
-  ugv_position_ = position;
   tracks_[index(Vehicle::kUgv)].add(position);
   cruise_.speed(t_s, speed_mps);
   offer_clearance(Vehicle::kUgv,
                   position + Eigen::Vector3d(0.0, 0.0, params_.ugv_reference_height_m), t_s);
+  for (const PosePairing::Pair& pair : pairing_.ugv(t_s, position)) measure(pair);
 }
 
 void MissionRecord::uav_pose(double t_s, const Eigen::Vector3d& position) {
   tracks_[index(Vehicle::kUav)].add(position);
   offer_clearance(Vehicle::kUav, position, t_s);
-  if (!has_ugv_pose_) return;
-  current_separation_m_ = (position - ugv_position_).norm();
+  for (const PosePairing::Pair& pair : pairing_.uav(t_s, position)) measure(pair);
+}
+
+void MissionRecord::measure(const PosePairing::Pair& pair) {
+  current_separation_m_ = (pair.uav - pair.ugv).norm();
   separation_.add(current_separation_m_);
   const double from_centre =
-      (position - ugv_position_ - Eigen::Vector3d(0.0, 0.0, params_.comm_height_m)).norm();
+      (pair.uav - pair.ugv - Eigen::Vector3d(0.0, 0.0, params_.comm_height_m)).norm();
   if (has_uav_sample_) {  // the interval since the last sample counts as that sample was
-    comm_observed_s_ += t_s - last_uav_t_s_;
-    if (uav_outside_) comm_outside_s_ += t_s - last_uav_t_s_;
+    comm_observed_s_ += pair.t_s - last_uav_t_s_;
+    if (uav_outside_) comm_outside_s_ += pair.t_s - last_uav_t_s_;
   }
   has_uav_sample_ = true;
-  last_uav_t_s_ = t_s;
+  last_uav_t_s_ = pair.t_s;
   uav_outside_ = from_centre > params_.comm_radius_m;
   comm_max_distance_m_ = std::max(comm_max_distance_m_, from_centre);
 }

@@ -19,6 +19,7 @@
 #include "components/mission_monitor/obstacle_clearance.h"
 #include "components/mission_monitor/planned_paths.h"
 #include "components/mission_monitor/planner_cycles.h"
+#include "components/mission_monitor/pose_pairing.h"
 #include "components/mission_monitor/sample_stats.h"
 #include "components/mission_monitor/vehicle.h"
 #include "components/sim_world/world.h"
@@ -86,7 +87,8 @@ class MissionRecord {
   const CpuShares& cpu() const { return cpu_; }
   const CruiseSpeed& cruise() const { return cruise_; }
   const RunningStats& ugv_tilt() const { return ugv_tilt_; }
-  /// UAV-UGV distance at each UAV pose (once the UGV's is known) [m].
+  /// UAV-UGV distance at each UAV pose, against the UGV's at the same time or
+  /// the newest before it (PosePairing) [m].
   const RunningStats& separation() const { return separation_; }
   double current_separation_m() const { return current_separation_m_; }
   /// Simulated time with both poses known, and the part of it with the UAV
@@ -99,6 +101,7 @@ class MissionRecord {
  private:
   static std::size_t index(Vehicle v) { return static_cast<std::size_t>(v); }
   void offer_clearance(Vehicle v, const Eigen::Vector3d& point, double t_s);
+  void measure(const PosePairing::Pair& pair);
 
   RecordParams params_;
   ObstacleClearance obstacles_;
@@ -115,10 +118,9 @@ class MissionRecord {
   CruiseSpeed cruise_;
   RunningStats ugv_tilt_;
   RunningStats separation_;
-  bool has_ugv_pose_ = false;
-  Eigen::Vector3d ugv_position_ = Eigen::Vector3d::Zero();
+  PosePairing pairing_;
   double current_separation_m_ = std::numeric_limits<double>::quiet_NaN();
-  bool has_uav_sample_ = false;  // a UAV pose with the UGV's known
+  bool has_uav_sample_ = false;  // a UAV pose measured against the UGV's
   double last_uav_t_s_ = 0.0;
   bool uav_outside_ = false;
   double comm_observed_s_ = 0.0;

@@ -26,11 +26,19 @@ std::vector<std::string> LockstepBarrier::missing(uint64_t step) const {
 }
 
 int64_t LockstepBarrier::in_flight() const {
-  int64_t balance = 0;
-  for (const auto& [process, ack] : acks_) {
-    balance += static_cast<int64_t>(ack.sent) - static_cast<int64_t>(ack.received);
-  }
-  return balance;
+  return static_cast<int64_t>(samples_sent()) - static_cast<int64_t>(samples_received());
+}
+
+uint64_t LockstepBarrier::samples_sent() const {
+  uint64_t sum = 0;
+  for (const auto& [process, ack] : acks_) sum += ack.sent;
+  return sum;
+}
+
+uint64_t LockstepBarrier::samples_received() const {
+  uint64_t sum = 0;
+  for (const auto& [process, ack] : acks_) sum += ack.received;
+  return sum;
 }
 
 }  // namespace flisp::sim_clock

@@ -25,6 +25,9 @@ class LockstepBarrier {
   std::vector<std::string> missing(uint64_t step) const;
   /// Samples sent between processes but not yet received.
   int64_t in_flight() const;
+  /// The sums over the latest acknowledgements.
+  uint64_t samples_sent() const;
+  uint64_t samples_received() const;
 
  private:
   struct Ack {

@@ -1,13 +1,15 @@
 // core/sim_clock: the source of simulated time. Publishes flisp::msg::ClockTick
 // every step_s of simulated time, paced at real_time_factor (0: as fast as
 // the barrier allows). In lock-step mode it waits, before each next tick,
-// until every listed process has finished the current step.
+// until every listed process has finished the current step; with several
+// processes it confirms that with a second tick at the same time (tick_loop()).
 //
 // Ports: output "clock" (remap it to the deployment's clock topic, default
 // flisp/clock), input "clock_ack" (remap to flisp/clock_ack).
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "components/sim_clock/lockstep_barrier.h"
@@ -94,8 +96,9 @@ class SimClock : public core::Component {
     const core::TimeNs step_ns = core::seconds_to_ns(params_.step_s);
     const core::TimeNs start_ns = core::seconds_to_ns(params_.start_time_s);
     if (!params_.lockstep_processes.empty() && !wait_for_processes()) return;
-    for (uint64_t step = 1;; ++step) {
-      const core::TimeNs elapsed_ns = static_cast<core::TimeNs>(step - 1) * step_ns;
+    uint64_t tick = 0;  // ticks published, confirmations included
+    for (int64_t index = 0;; ++index) {
+      const core::TimeNs elapsed_ns = index * step_ns;
       if (params_.duration_s > 0.0 && elapsed_ns > core::seconds_to_ns(params_.duration_s)) break;
       if (params_.real_time_factor > 0.0) {
         std::unique_lock<std::mutex> lock(mutex_);
@@ -103,13 +106,42 @@ class SimClock : public core::Component {
                                           static_cast<double>(elapsed_ns) / params_.real_time_factor));
         if (acked_.wait_until(lock, due, [this] { return !running_; })) return;
       }
-      msg::ClockTick tick;
-      tick.now(core::to_msg_time(start_ns + elapsed_ns));
-      tick.step(step);
-      clock_out_.publish(tick);
-      if (!params_.lockstep_processes.empty() && !wait_for_barrier(step)) return;
+      const core::TimeNs now = start_ns + elapsed_ns;
+      std::optional<Wave> wave = publish(now, ++tick);
+      if (!wave) return;
+      // Across processes the latest acknowledgements can balance while a step
+      // is not done: a process that got a sample after its ack may have sent
+      // samples that others have received and acknowledged, standing in for
+      // ones still in flight, while its own new ack is on its way. So the clock
+      // asks again, at the same time (no timer falls due; each process answers
+      // once idle), until the samples sent by the second answers are those
+      // received by the first: then nothing was in flight nor running when the
+      // first were all in (Mattern's four-counter termination test).
+      while (params_.lockstep_processes.size() > 1 && wave->done) {
+        const std::optional<Wave> next = publish(now, ++tick);
+        if (!next) return;
+        if (next->done && next->sent == wave->received) break;
+        wave = next;
+      }
     }
     log().info("simulated duration reached; no more ticks");
+  }
+
+  // The acknowledgements a tick's barrier ended with: done, or forced.
+  struct Wave {
+    bool done = true;
+    uint64_t sent = 0;
+    uint64_t received = 0;
+  };
+
+  // Publishes a tick; in lock-step waits for its barrier. Nothing when stopping.
+  std::optional<Wave> publish(core::TimeNs now, uint64_t tick) {
+    msg::ClockTick message;
+    message.now(core::to_msg_time(now));
+    message.step(tick);
+    clock_out_.publish(message);
+    if (params_.lockstep_processes.empty()) return Wave{};
+    return wait_for_barrier(tick, now);
   }
 
   // Before the first tick: every lock-step process has announced itself
@@ -127,13 +159,14 @@ class SimClock : public core::Component {
     return running_;
   }
 
-  // False when stopping.
-  bool wait_for_barrier(uint64_t step) {
+  // Nothing when stopping.
+  std::optional<Wave> wait_for_barrier(uint64_t tick, core::TimeNs sim_now) {
     std::unique_lock<std::mutex> lock(mutex_);
     const bool done = acked_.wait_for(
         lock, std::chrono::duration<double>(params_.ack_timeout_s),
-        [&] { return !running_ || barrier_.complete(step); });
-    if (!running_) return false;
+        [&] { return !running_ || barrier_.complete(tick); });
+    if (!running_) return std::nullopt;
+    const Wave wave{done, barrier_.samples_sent(), barrier_.samples_received()};
     if (!done) {
       ++forced_steps_;
       // One line per second of wall time at most: a short ack timeout forces
@@ -141,15 +174,16 @@ class SimClock : public core::Component {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_forced_report_ >= std::chrono::seconds(1)) {
         std::string missing;
-        for (const auto& p : barrier_.missing(step)) missing += " " + p;
-        log().warn(core::cat("step ", step, " forced after ", params_.ack_timeout_s,
+        for (const auto& p : barrier_.missing(tick)) missing += " " + p;
+        log().warn(core::cat("tick ", tick, " (t = ", core::ns_to_seconds(sim_now), " s) forced after ",
+                             params_.ack_timeout_s,
                              " s: not acknowledged by", missing.empty() ? " (none)" : missing,
                              "; samples in flight: ", barrier_.in_flight(), " (", forced_steps_,
                              " steps forced so far)"));
         last_forced_report_ = now;
       }
     }
-    return true;
+    return wave;
   }
 
   SimClockParams params_;

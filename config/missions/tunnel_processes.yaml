@@ -2,8 +2,8 @@
 # arguments) spread over four processes, as on a vehicle: the simulator, the
 # UGV's planner and follower, the UAV's, and the monitor. In lock-step every
 # process acknowledges each step. The monitor's process ends the launch when the
-# mission is over. (A seeded run does not yet repeat the one-process result
-# exactly: docs/mission.md.)
+# mission is over. A seeded run repeats the one-process result exactly
+# (tests/mission/mission_processes_test.cc).
 #   build/apps/flisp launch config/missions/tunnel_processes.yaml --world config/worlds/left_turn.yaml
 # Keep it in step with tunnel.yaml.
 name: tunnel_processes

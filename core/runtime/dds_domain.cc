@@ -42,6 +42,10 @@ std::string to_text(const dds::GenericDataQosPolicy& data) {
   return std::string(data.dataVec().begin(), data.dataVec().end());
 }
 
+TimeNs to_ns(const rtps::Time_t& time) {
+  return static_cast<TimeNs>(time.seconds()) * 1000000000 + time.nanosec();
+}
+
 }  // namespace
 
 struct DdsDomain::Impl : public dds::DomainParticipantListener {
@@ -302,6 +306,11 @@ class Writer : public DdsWriter {
     domain_.release_topic(topic_name_);
   }
   void write(const void* message) override { writer_->write(const_cast<void*>(message)); }
+  void write_at(const void* message, TimeNs source_time_ns) override {
+    const eprosima::fastrtps::Time_t stamp(static_cast<int32_t>(source_time_ns / 1000000000),
+                                           static_cast<uint32_t>(source_time_ns % 1000000000));
+    writer_->write_w_timestamp(const_cast<void*>(message), dds::HANDLE_NIL, stamp);
+  }
   void write_serialized(const std::vector<uint8_t>& bytes) override {
     SerializedSample sample{bytes, 0};
     writer_->write(&sample);
@@ -407,12 +416,29 @@ std::unique_ptr<DdsWriter> DdsDomain::create_writer(const std::string& topic, co
 std::unique_ptr<DdsReader> DdsDomain::create_reader(
     const std::string& topic, const TypeInfo& type, const QoS& qos,
     std::function<void(const ErasedMessage&)> on_message) {
+  return create_reader(topic, type, qos,
+                       [on_message = std::move(on_message)](const ErasedMessage& message,
+                                                            const SampleSource&) {
+                         on_message(message);
+                       });
+}
+
+std::unique_ptr<DdsReader> DdsDomain::create_reader(
+    const std::string& topic, const TypeInfo& type, const QoS& qos,
+    std::function<void(const ErasedMessage&, const SampleSource&)> on_message) {
   dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
   auto destroy = type.delete_data;
+  Impl* domain = impl_.get();
   return std::make_unique<Reader>(
       *impl_, topic, dds_topic, qos, type.create_data, destroy,
-      [destroy, on_message = std::move(on_message)](void* data, const dds::SampleInfo&) {
-        on_message(ErasedMessage(data, destroy));
+      [domain, destroy, on_message = std::move(on_message)](void* data, const dds::SampleInfo& info) {
+        SampleSource source;
+        source.source_time_ns = to_ns(info.source_timestamp);
+        {
+          std::lock_guard<std::mutex> lock(domain->discovery_mutex);
+          source.from_peer = domain->is_peer(info.sample_identity.writer_guid().guidPrefix);
+        }
+        on_message(ErasedMessage(data, destroy), source);
       });
 }
 
@@ -436,8 +462,7 @@ std::unique_ptr<DdsReader> DdsDomain::create_serialized_reader(
       [](void* data) { delete static_cast<SerializedSample*>(data); },
       [on_sample = std::move(on_sample)](void* data, const dds::SampleInfo& info) {
         std::unique_ptr<SerializedSample> sample(static_cast<SerializedSample*>(data));
-        sample->source_time_ns = static_cast<TimeNs>(info.source_timestamp.seconds()) * 1000000000 +
-                                 info.source_timestamp.nanosec();
+        sample->source_time_ns = to_ns(info.source_timestamp);
         on_sample(std::move(*sample));
       });
 }

@@ -21,6 +21,12 @@ struct SerializedSample {
   TimeNs source_time_ns = 0;
 };
 
+/// Who wrote a sample a typed reader got, and when by the writer's clock.
+struct SampleSource {
+  TimeNs source_time_ns = 0;  ///< the writer's source timestamp
+  bool from_peer = false;     ///< written by a participant of our group (DdsDomain)
+};
+
 /// One matched DDS endpoint on the other side of a writer or reader.
 struct RemoteEndpoint {
   std::string guid;           ///< printable GUID
@@ -47,6 +53,9 @@ class DdsWriter {
   virtual ~DdsWriter() = default;
   /// Publishes a typed message (the generated C++ class of the writer's type).
   virtual void write(const void* message) = 0;
+  /// The same with the source timestamp given (lock-step: the simulated time
+  /// of the step that published it) instead of the system time.
+  virtual void write_at(const void* message, TimeNs source_time_ns) = 0;
   /// Publishes serialized bytes (raw writers only).
   virtual void write_serialized(const std::vector<uint8_t>& bytes) = 0;
   /// Matched readers in other participants (processes).
@@ -91,6 +100,10 @@ class DdsDomain {
   std::unique_ptr<DdsReader> create_reader(const std::string& topic, const TypeInfo& type,
                                            const QoS& qos,
                                            std::function<void(const ErasedMessage&)> on_message);
+  /// The same, telling `on_message` who wrote each sample and when.
+  std::unique_ptr<DdsReader> create_reader(
+      const std::string& topic, const TypeInfo& type, const QoS& qos,
+      std::function<void(const ErasedMessage&, const SampleSource&)> on_message);
 
   /// Writers and readers of serialized bytes for any type by its DDS type name,
   /// for tools built without that type (echo, record, replay).

@@ -58,6 +58,7 @@ void Executor::post_message(std::size_t index, const ErasedMessage& message) {
     Input& input = inputs_[index];
     input.counters->received.fetch_add(1, std::memory_order_relaxed);
     if (!accepting_ || failed_) return;
+    work_accepted_.fetch_add(1);
     const std::size_t limit =
         input.qos.when_busy == WhenBusy::kKeepLatest ? 1 : std::max<uint32_t>(1, input.qos.depth);
     if (input.pending.size() >= limit) {
@@ -83,6 +84,7 @@ void Executor::post_timer(std::size_t index) {
       missed_timer_ticks_.fetch_add(1, std::memory_order_relaxed);
       return;
     }
+    work_accepted_.fetch_add(1);
     timer.pending = true;
     queue_.push_back(Work{Work::kTimer, index, {}});
   }
@@ -93,6 +95,7 @@ void Executor::post_task(std::function<void()> task) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!running_) return;
+    work_accepted_.fetch_add(1);
     queue_.push_back(Work{Work::kTask, 0, std::move(task)});
   }
   wake_.notify_one();

@@ -57,6 +57,9 @@ class Executor {
 
   /// Blocks until no work is queued or running (lock-step clocks).
   void wait_idle();
+  /// Work items (messages, timer ticks, tasks) accepted so far: one that did
+  /// not change across a wait_idle() of every executor saw them all idle at once.
+  uint64_t work_accepted() const { return work_accepted_; }
 
   const InputCounters& input_counters(std::size_t input) const { return *inputs_[input].counters; }
   uint64_t missed_timer_ticks() const { return missed_timer_ticks_; }
@@ -99,6 +102,7 @@ class Executor {
   bool busy_ = false;
   std::atomic<bool> failed_{false};
   std::atomic<uint64_t> missed_timer_ticks_{0};
+  std::atomic<uint64_t> work_accepted_{0};  // incremented with the queue's mutex held
   LatencyStats latency_;
   std::thread thread_;
 };

@@ -62,7 +62,7 @@ struct Process::Impl {
   void clock_loop();
   void on_tick(const msg::ClockTick& tick);
   void wait_all_idle();
-  void publish_ack(uint64_t step);
+  void publish_ack(uint64_t step, uint64_t samples_received);
   void fail(const std::string& component, const std::string& what);
   void end(const std::string& component, const std::string& reason, int exit_status);
   void stop_threads_and_components();
@@ -145,6 +145,7 @@ void Process::Impl::build() {
         std::string(kLogTopic)}) {
     bus.exclude_from_accounting(topic);
   }
+  if (deployment.clock.mode == ClockMode::kLockstep) bus.set_lockstep(clock);
   bus.connect();
   logger.set_writer(log_writer.get());
   for (auto& component : components) {
@@ -213,23 +214,39 @@ void Process::Impl::health_loop() {
   }
 }
 
+// Until one pass finds every executor idle and no executor was given work
+// meanwhile: a handler may give work to a component already passed (a chain
+// back up the list), which would otherwise still run after the ack, and with
+// the next tick's clock.
 void Process::Impl::wait_all_idle() {
-  for (auto& component : components) component->executor().wait_idle();
+  const auto work_accepted = [this] {
+    uint64_t sum = 0;
+    for (auto& component : components) sum += component->executor().work_accepted();
+    return sum;
+  };
+  for (uint64_t before = work_accepted();;) {
+    for (auto& component : components) component->executor().wait_idle();
+    const uint64_t after = work_accepted();
+    if (after == before) return;
+    before = after;
+  }
 }
 
-void Process::Impl::publish_ack(uint64_t step) {
+void Process::Impl::publish_ack(uint64_t step, uint64_t samples_received) {
   auto ack = std::make_shared<msg::ClockAck>();
   ack->process(spec.name);
   ack->step(step);
   ack->samples_sent(bus.samples_sent());
-  ack->samples_received(bus.samples_received());
+  ack->samples_received(samples_received);
   ack_writer->write(ack.get());
   acknowledged_step = step;
 }
 
 void Process::Impl::on_tick(const msg::ClockTick& tick) {
-  clock.set_simulated_now(from_msg_time(tick.now()));
-  timers.advance_to(from_msg_time(tick.now()));
+  const TimeNs now = from_msg_time(tick.now());
+  clock.set_simulated_now(now);
+  timers.advance_to(now);
+  bus.open_step(now);  // after the timers (lock-step: step_gate.h)
 }
 
 void Process::Impl::clock_loop() {
@@ -245,7 +262,7 @@ void Process::Impl::clock_loop() {
       if (std::chrono::steady_clock::now() - last_ready >= kReadyPeriod) {
         last_ready = std::chrono::steady_clock::now();
         lock.unlock();
-        publish_ack(0);
+        publish_ack(0, bus.samples_received());
         lock.lock();
       }
       continue;
@@ -263,9 +280,11 @@ void Process::Impl::clock_loop() {
       continue;
     }
     if (ack_writer != nullptr) {
-      wait_all_idle();
+      // Read before waiting: a sample counts once queued, so every one in this
+      // count has been handled when the wait ends (later ones: re-acknowledged).
       received_at_ack = bus.samples_received();
-      publish_ack(last_step);
+      wait_all_idle();
+      publish_ack(last_step, received_at_ack);
     }
     lock.lock();
   }

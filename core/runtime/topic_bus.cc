@@ -12,6 +12,10 @@ struct Channel {
   QoS subscribe_qos;
   bool has_publishers = false;
   bool counted = true;  // in lock-step accounting
+  // Lock-step component data: the clock that times publications and the gate
+  // that holds deliveries until their step (null otherwise).
+  const Clock* clock = nullptr;
+  StepGate* gate = nullptr;
   std::vector<std::function<void(const ErasedMessage&)>> subscribers;
   std::unique_ptr<DdsWriter> writer;
   std::unique_ptr<DdsReader> reader;
@@ -53,17 +57,27 @@ std::string route_text(uint32_t local, const std::vector<RemoteEndpoint>& remote
 
 void TopicPublisher::publish(const ErasedMessage& message) {
   published_.fetch_add(1, std::memory_order_relaxed);
-  channel_->deliver_locally(message);
-  std::lock_guard<std::mutex> lock(channel_->dds_mutex);
-  if (channel_->writer == nullptr) return;
+  Channel* channel = channel_;
+  const TimeNs published_at = channel->clock != nullptr ? channel->clock->now() : 0;
+  if (channel->gate != nullptr) {
+    channel->gate->pass(published_at, [channel, message] { channel->deliver_locally(message); });
+  } else {
+    channel->deliver_locally(message);
+  }
+  std::lock_guard<std::mutex> lock(channel->dds_mutex);
+  if (channel->writer == nullptr) return;
   // Nobody in another process: no serialisation.
-  if (channel_->writer->matched_reader_count() == 0) return;
+  if (channel->writer->matched_reader_count() == 0) return;
   // Only the deployment's processes acknowledge what they receive: a tool's
   // reader (flisp topic echo/hz) counted here would hold the lock-step barrier
   // until every later step was forced.
-  const std::size_t peers = channel_->writer->matched_peer_reader_count();
-  channel_->writer->write(message.get());
-  if (channel_->counted) channel_->samples_sent->fetch_add(peers);
+  const std::size_t peers = channel->writer->matched_peer_reader_count();
+  if (channel->gate != nullptr) {
+    channel->writer->write_at(message.get(), published_at);
+  } else {
+    channel->writer->write(message.get());
+  }
+  if (channel->counted) channel->samples_sent->fetch_add(peers);
 }
 
 PortRoute TopicPublisher::route(bool shared_memory) const {
@@ -133,19 +147,39 @@ void TopicBus::exclude_from_accounting(const std::string& topic) {
   if (it != channels_.end()) it->second->counted = false;
 }
 
+void TopicBus::set_lockstep(const Clock& clock) { lockstep_clock_ = &clock; }
+
+void TopicBus::open_step(TimeNs now) { gate_.open(now); }
+
 void TopicBus::connect() {
   connected_ = true;
   for (auto& [topic, ch] : channels_) {
     std::lock_guard<std::mutex> lock(ch->dds_mutex);
+    if (lockstep_clock_ != nullptr && ch->counted) {
+      ch->clock = lockstep_clock_;
+      ch->gate = &gate_;
+    }
     if (ch->has_publishers) {
       ch->writer = dds_.create_writer(topic, *ch->type, ch->publish_qos);
     } else if (!ch->subscribers.empty()) {
       Channel* raw = ch.get();
-      ch->reader = dds_.create_reader(topic, *ch->type, ch->subscribe_qos,
-                                      [raw](const ErasedMessage& message) {
-                                        if (raw->counted) raw->samples_received->fetch_add(1);
-                                        raw->deliver_locally(message);
-                                      });
+      ch->reader = dds_.create_reader(
+          topic, *ch->type, ch->subscribe_qos,
+          [raw](const ErasedMessage& message, const SampleSource& source) {
+            // Counted once queued: a process that acknowledges a step with
+            // this count has handled the sample (Process's clock loop).
+            const auto deliver = [raw, message] {
+              raw->deliver_locally(message);
+              if (raw->counted) raw->samples_received->fetch_add(1);
+            };
+            // Only the deployment's own processes time their samples by the
+            // simulated clock; another writer's (a driver, a tool) go straight on.
+            if (raw->gate != nullptr && source.from_peer) {
+              raw->gate->pass(source.source_time_ns, deliver);
+            } else {
+              deliver();
+            }
+          });
     }
   }
 }

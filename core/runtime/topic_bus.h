@@ -16,6 +16,7 @@
 
 #include "core/component.h"
 #include "core/runtime/dds_domain.h"
+#include "core/runtime/step_gate.h"
 
 namespace flisp::core::runtime {
 
@@ -60,6 +61,14 @@ class TopicBus {
                                     const std::string& owner,
                                     std::function<void(const ErasedMessage&)> deliver);
 
+  /// Lock-step mode, before connect(): component data is delivered in step
+  /// order (step_gate.h). A sample is published at `clock`'s time, which goes
+  /// with it to other processes as its DDS source timestamp.
+  void set_lockstep(const Clock& clock);
+  /// Lock-step: the timers of the tick at `now` are queued; delivers the
+  /// samples of that step that waited for them.
+  void open_step(TimeNs now);
+
   /// Creates the DDS writers and readers. After this, no more registrations.
   void connect();
   /// Deletes every DDS writer and reader; publishing becomes local only.
@@ -67,11 +76,13 @@ class TopicBus {
 
   /// Samples written to, and received from, other processes (lock-step
   /// accounting). A sample written counts once per matched reader in a process
-  /// of the same deployment (DdsDomain's peers), never for tools' readers.
+  /// of the same deployment (DdsDomain's peers), never for tools' readers; one
+  /// received counts once it is queued to its subscribers' executors.
   uint64_t samples_sent() const { return samples_sent_; }
   uint64_t samples_received() const { return samples_received_; }
-  /// Topics whose samples count for lock-step accounting (component data, not
-  /// the framework's own health, log and clock topics).
+  /// Topics whose samples neither count for lock-step accounting nor wait for
+  /// their step: the framework's own health, log and clock topics (component
+  /// data is all the rest).
   void exclude_from_accounting(const std::string& topic);
 
  private:
@@ -83,6 +94,8 @@ class TopicBus {
   std::vector<std::unique_ptr<TopicSubscription>> subscriptions_;
   std::atomic<uint64_t> samples_sent_{0};
   std::atomic<uint64_t> samples_received_{0};
+  const Clock* lockstep_clock_ = nullptr;  // set in lock-step mode
+  StepGate gate_;
   bool connected_ = false;
 };
 

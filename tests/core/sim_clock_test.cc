@@ -75,17 +75,16 @@ void run_lockstep(const std::string& yaml, const std::vector<std::string>& proce
   for (auto& process : running) process->stop();
 }
 
-// In one process a step's messages are handled at that step's time. Across
-// processes a sample may overtake the tick that caused it (they travel on
-// different topics), so it may be handled one step early, never late.
-void check_each_step_handled_before_the_next(flisp::core::TimeNs earliest_before_stamp) {
+// A step's messages are handled at that step's time, in one process or
+// across processes: a sample that overtook the tick that caused it (they
+// travel on different topics) waits for it (core/runtime/step_gate.h).
+void check_each_step_handled_at_its_time() {
   std::lock_guard<std::mutex> lock(observed_mutex);
   REQUIRE(observed.size() == 10);
   for (std::size_t i = 0; i < observed.size(); ++i) {
     const flisp::core::TimeNs expected = static_cast<flisp::core::TimeNs>(i + 1) * 100000000;
     CHECK(observed[i].stamp == expected);  // timers fire on the simulated grid
-    CHECK(observed[i].handled <= expected);  // never after the clock moved on
-    CHECK(observed[i].handled >= expected - earliest_before_stamp);
+    CHECK(observed[i].handled == expected);  // neither early nor after the clock moved on
   }
 }
 
@@ -110,7 +109,7 @@ processes:
       - {name: source, type: test/stamped_source}
       - {name: observer, type: test/clock_observer}
 )", {"only"});
-  check_each_step_handled_before_the_next(0);
+  check_each_step_handled_at_its_time();
 }
 
 TEST_CASE("lock-step across processes: samples in flight hold the next tick") {
@@ -131,7 +130,7 @@ processes:
     components:
       - {name: observer, type: test/clock_observer}
 )", {"consumer", "producer"});
-  check_each_step_handled_before_the_next(100000000);
+  check_each_step_handled_at_its_time();
 }
 
 TEST_CASE("the lock-step barrier needs every ack and no sample in flight") {
@@ -148,6 +147,8 @@ TEST_CASE("the lock-step barrier needs every ack and no sample in flight") {
   CHECK(barrier.in_flight() == 1);
   barrier.acknowledge("b", 1, 0, 3);
   CHECK(barrier.complete(1));
+  CHECK(barrier.samples_sent() == 3);  // what sim_clock's second round compares
+  CHECK(barrier.samples_received() == 3);
   barrier.acknowledge("stranger", 1, 100, 0);  // not expected: ignored
   CHECK(barrier.complete(1));
 }

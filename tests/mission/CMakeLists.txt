@@ -23,3 +23,7 @@ foreach(scenario straight left_turn right_turn consecutive_curves straight_one_p
     LABELS "mission;sim;integration"
     ENVIRONMENT "FLISP_BUILD_DIR=${PROJECT_BINARY_DIR};FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endforeach()
+
+flisp_test(mission_processes_test SOURCES mission_processes_test.cc
+  LIBS flisp_mission_run LABELS mission sim integration TIMEOUT 1200)
+add_dependencies(mission_processes_test flisp)

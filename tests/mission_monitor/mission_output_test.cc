@@ -130,16 +130,32 @@ TEST_CASE("the summary: JSON fields and the text lines") {
 
 TEST_CASE("the communication sphere: time outside it and separation, from the UAV's samples") {
   MissionRecord record(RecordParams{}, straight());  // sphere 3.5 m above the UGV, r 2.5 m
-  record.uav_pose(0.0, {10, 0, 3});  // no UGV pose yet: nothing to measure against
-  record.ugv_pose(0.0, {10, 0, 0}, 0.0);
+  record.uav_pose(0.0, {10, 0, 3});  // no UGV pose at or before it: nothing to measure against
+  record.ugv_pose(0.5, {10, 0, 0}, 0.0);
   record.uav_pose(1.0, {10, 0, 3.5});  // at the centre
   record.uav_pose(2.0, {14, 0, 3.5});  // 4 m from it: outside
   record.uav_pose(3.0, {10, 0, 5.0});  // 1.5 m: inside again
   record.uav_pose(4.0, {10, 0, 5.0});
+  CHECK(record.separation().count() == 0);  // the UGV's poses from 0.5 s to 4 s are not known yet
+  record.ugv_pose(4.0, {10, 0, 0}, 0.0);
   CHECK(record.comm_observed_s() == 3.0);
   CHECK(record.comm_outside_s() == 1.0);  // the second between the samples at 2 and 3 s
   CHECK(record.comm_max_distance_m() == 4.0);
   CHECK(record.separation().count() == 4);
   CHECK(record.separation().min() == 3.5);
   CHECK(record.separation().max() == Approx(std::hypot(4.0, 3.5)));
+}
+
+TEST_CASE("separation: a UAV pose is measured against the UGV's of its own time, in either order") {
+  const auto separation_of = [](bool ugv_first) {
+    MissionRecord record(RecordParams{}, straight());
+    record.ugv_pose(0.0, {10, 0, 0}, 0.0);
+    record.uav_pose(0.0, {10, 0, 3});
+    if (ugv_first) record.ugv_pose(1.0, {11, 0, 0}, 1.0);
+    record.uav_pose(1.0, {11, 0, 4});
+    if (!ugv_first) record.ugv_pose(1.0, {11, 0, 0}, 1.0);
+    return record.separation().max();
+  };
+  CHECK(separation_of(true) == 4.0);
+  CHECK(separation_of(false) == 4.0);
 }

@@ -116,6 +116,22 @@ TEST_CASE("cruise speed: samples count once the follower moved for settle_s, hol
   CHECK(cruise.stats().max() == 1.2);
 }
 
+TEST_CASE("cruise speed: a command counts from the samples after it, whichever arrives first") {
+  const auto count_with = [](bool command_first) {
+    CruiseSpeed cruise(1.0);
+    cruise.command(0.0, false);
+    cruise.speed(1.5, 1.0);
+    // A hold at 2 s and the sample at 2 s: the hold stops only later samples.
+    if (command_first) cruise.command(2.0, true);
+    cruise.speed(2.0, 1.0);
+    if (!command_first) cruise.command(2.0, true);
+    cruise.speed(2.5, 0.5);
+    return cruise.stats().count();
+  };
+  CHECK(count_with(true) == 2);
+  CHECK(count_with(false) == 2);
+}
+
 TEST_CASE("hold record: time, episodes and the first ones with their reason") {
   HoldRecord holds(1);
   holds.add(0.0, true, "no path received");
