@@ -146,9 +146,10 @@ OptimizerReport optimise_path(const ReferencePaths& reference, const SegmentNeig
     if (moved == 0) radius *= o.sample_radius_shrink;  // dynamic sampling: a finer ring
   }
   report.min_clearance_m = kInfinity;
+  workspace.segment_clearance_m.resize(n > 0 ? n - 1 : 0);
   for (std::size_t j = 0; j + 1 < n; ++j) {
-    report.min_clearance_m =
-        std::min(report.min_clearance_m, neighbours.nearest_distance(j, waypoints[j], waypoints[j + 1]));
+    workspace.segment_clearance_m[j] = neighbours.nearest_distance(j, waypoints[j], waypoints[j + 1]);
+    report.min_clearance_m = std::min(report.min_clearance_m, workspace.segment_clearance_m[j]);
   }
   return report;
 }

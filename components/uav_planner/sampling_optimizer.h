@@ -40,6 +40,10 @@ struct OptimizerWorkspace {
   std::vector<double> offsets;
   std::vector<std::size_t> moved_at, scored_at;
   std::vector<double> scored_radius;
+  /// Output: entry j is the distance from segment j of the optimised path to its
+  /// nearest corridor point (eq. (29), +infinity when none is near), for the
+  /// final check (path_check.h); OptimizerReport::min_clearance_m is their least.
+  std::vector<double> segment_clearance_m;
 };
 
 /// Optimises `waypoints` (one per reference point; Gamma_initial after the gate

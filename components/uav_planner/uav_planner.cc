@@ -7,6 +7,7 @@
 
 #include "components/uav_planner/corridor_points.h"
 #include "components/uav_planner/initial_path.h"
+#include "components/uav_planner/path_check.h"
 
 namespace flisp::uav {
 
@@ -23,38 +24,12 @@ ugv::CloudView remembered_view(const std::vector<Eigen::Vector3f>& points) {
                                      2 * sizeof(float), 1, points.size(), false);
 }
 
-// The final check: every constraint the stages promise, on the finished path.
-std::string check_constraints(const ReferencePaths& reference, const std::vector<Eigen::Vector3d>& path,
-                              const UavPlannerParams& params, double min_clearance_m) {
-  std::ostringstream out;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const ReferencePoint& ref = reference.points[i];
-    const double from_ugv = (path[i] - ref.lowest).norm();
-    if (from_ugv > params.reference.comm_radius_m + 1e-6) {
-      out << "waypoint " << i << " is " << from_ugv << " m from P_lowest, outside the "
-          << params.reference.comm_radius_m << " m communication sphere";
-      return out.str();
-    }
-    const double height = (path[i] - ref.floor).dot(reference.up);
-    if (height < params.safety.min_flight_height_m - 1e-6) {
-      out << "waypoint " << i << " is " << height << " m above the floor, below "
-          << "safety.min_flight_height_m = " << params.safety.min_flight_height_m << " m";
-      return out.str();
-    }
-  }
-  if (min_clearance_m < params.safety.r_safe_m) {
-    out << "no path keeps r_safe = " << params.safety.r_safe_m
-        << " m from the obstacles: the best passes " << min_clearance_m << " m from a point";
-    return out.str();
-  }
-  return "";
-}
-
 }  // namespace
 
 const char* to_string(UavPlanStatus status) {
   switch (status) {
     case UavPlanStatus::ok: return "ok";
+    case UavPlanStatus::shortened: return "shortened";
     case UavPlanStatus::blocked: return "blocked";
     case UavPlanStatus::invalid_input: return "invalid_input";
   }
@@ -168,15 +143,34 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
   }
   {
     ugv::ScopedStageTimer timer(plan.timings, "check");
-    if (const std::string bad =
-            check_constraints(reference, waypoints, params, plan.optimizer.min_clearance_m);
-        !bad.empty()) {
-      plan.status = UavPlanStatus::blocked;
-      plan.reason = bad;
-      return plan;
+    const PathCheck check =
+        check_path(reference, waypoints, workspace.optimizer.segment_clearance_m, params);
+    plan.status = UavPlanStatus::ok;
+    if (!check.violation.empty()) {
+      // The safe prefix, waypoints 0 .. kept - 1 (docs/uav_planner.md, "Safe
+      // prefix"), is followed when at least safety.min_prefix_m long; stations
+      // count from the first waypoint.
+      const std::size_t kept = check.safe_waypoints;
+      const double kept_m = kept >= 2 ? reference.points[kept - 1].station_m : 0.0;
+      std::ostringstream why;
+      if (kept < 2 || kept_m < safety.min_prefix_m) {
+        if (check.clearance) {
+          why << "no path keeps r_safe = " << safety.r_safe_m << " m from the obstacles: ";
+        }
+        why << check.violation << ", " << reference.points[kept].station_m
+            << " m ahead; the safe part (" << kept_m << " m) is shorter than safety.min_prefix_m = "
+            << safety.min_prefix_m << " m";
+        plan.status = UavPlanStatus::blocked;
+        plan.reason = why.str();
+        return plan;
+      }
+      why << "path ends " << kept_m << " m ahead: " << check.violation << "; ";
+      plan.status = UavPlanStatus::shortened;
+      plan.reason = why.str();
+      plan.truncated_at_m = kept_m;
+      waypoints.resize(kept);
     }
   }
-  plan.status = UavPlanStatus::ok;
   plan.path_m = std::move(waypoints);
   std::ostringstream summary;
   summary << plan.path_m.size() << " waypoints, " << plan.corridor_points << " corridor points, "
@@ -191,12 +185,12 @@ UavPlan plan_with(const std::vector<Eigen::Vector3d>& ugv_path,
     }
   }
   if (plan.centreline_points > 0) {
-    summary << "; P_h from the centreline at " << plan.centreline_points << " of " << plan.path_m.size()
+    summary << "; P_h from the centreline at " << plan.centreline_points << " of " << reference.points.size()
             << " waypoints, " << plan.projected_points << " projected into the sphere (eq. 25)";
   } else if (!plan.centreline_problem.empty()) {
     summary << "; P_h from the UGV path: " << plan.centreline_problem;
   }
-  plan.reason = summary.str();
+  plan.reason += summary.str();
   return plan;
 }
 

@@ -7,7 +7,8 @@
 // frames when a LintelMemory recalls them: lintel_memory.h, our deviation), the
 // sluice-gate dive and recovery, the per-segment obstacle search, the
 // dynamic-sampling optimisation of eq. (26)-(35) and a final check of every
-// constraint.
+// constraint, which keeps the path's safe prefix when only its far part breaks
+// one (path_check.h, our deviation).
 #pragma once
 
 #include <cstddef>
@@ -30,6 +31,10 @@ namespace flisp::uav {
 
 enum class UavPlanStatus {
   ok,            ///< a path that keeps every constraint
+  /// The path's safe prefix: its far part breaks a constraint (e.g. a gate too
+  /// low to dive under), so it ends before the first waypoint that does (our
+  /// deviation, safety.min_prefix_m); the reason says where and why.
+  shortened,
   blocked,       ///< sound input, no safe path (no UGV path, a gate too low, no clearance)
   invalid_input  ///< the UGV path, the up direction, the cloud or the parameters are unusable
 };
@@ -37,11 +42,16 @@ const char* to_string(UavPlanStatus status);
 
 struct UavPlan {
   UavPlanStatus status = UavPlanStatus::invalid_input;
-  /// A one-line summary for ok, else what went wrong with values.
+  /// A one-line summary for ok; for shortened where the path ends and why, then
+  /// the summary ("path ends 28 m ahead: waypoint 29 passes 0.17 m from a point
+  /// (r_safe 0.8 m); 29 waypoints, ..."); else what went wrong with values.
   std::string reason;
-  /// UAV waypoints in the LiDAR frame, one per reference sample, near to far.
-  /// Empty unless ok (the UAV holds).
+  /// UAV waypoints in the LiDAR frame, one per reference sample, near to far
+  /// (shortened: the safe prefix). Empty unless ok or shortened (the UAV holds).
   std::vector<Eigen::Vector3d> path_m;
+  /// Shortened: the station of the last waypoint kept, along the UGV path from
+  /// its first point [m]; 0 otherwise.
+  double truncated_at_m = 0.0;
 
   std::size_t corridor_points = 0;   ///< cloud points in the corridor band (corridor_points.h)
   /// Cloud points read and skipped for a NaN/inf coordinate (rows of an organized

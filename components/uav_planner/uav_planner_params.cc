@@ -21,6 +21,7 @@ std::string UavPlannerParams::validate() const {
              "corridor_radius_m", s.corridor_radius_m,
              "[safety.r_safe_m = " + ParamCheck::number(s.r_safe_m) + ", 20]", "m");
   c.range("min_flight_height_m", s.min_flight_height_m, 0.0, 100.0, "m");
+  c.range("min_prefix_m", s.min_prefix_m, 0.0, 1000.0, "m");
 
   const OptimizerParams& o = optimizer;
   c.set_group("optimizer");

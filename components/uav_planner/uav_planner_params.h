@@ -29,6 +29,11 @@ struct SafetyParams {
   double corridor_radius_m = 1.2;
   /// The UAV never flies lower than this above the floor (the UGV, people below).
   double min_flight_height_m = 2.5;
+  /// When only the far part of the path breaks a constraint (r_safe, the sphere,
+  /// the height), the path is cut before the first waypoint that does, if at
+  /// least this much of it is left (our deviation, docs/uav_planner.md "Safe
+  /// prefix"); a shorter safe part blocks, so that a UAV at an obstacle holds.
+  double min_prefix_m = 5.0;
 };
 
 /// Dynamic-sampling optimisation, eq. (26)-(35).

@@ -70,9 +70,23 @@ TEST_CASE("gate backwards: the same manoeuvre driving towards -x", "[uav_planner
   check_dive_and_recovery(plan, cloud, 30.0, 0.0);
 }
 
-TEST_CASE("an opening too low for the UAV blocks it", "[uav_planner]") {
+TEST_CASE("an opening too low for the UAV: the path ends before the gate", "[uav_planner]") {
   PointSet cloud;
   cloud.add_gate(15.0, 1.0, 2.0, kFloorZ + 3.0, kFloorZ + 9.0);  // 3.0 - 0.9 < 2.5
+  const UavPlannerParams params;
+  const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, params);
+  REQUIRE(plan.status == UavPlanStatus::shortened);
+  REQUIRE(plan.path_m.size() >= 6);
+  CHECK(plan.path_m.back().x() < 15.0 - params.safety.r_safe_m);
+  CHECK(plan.truncated_at_m == Approx(plan.path_m.back().x()));
+  CHECK(min_distance_to_polyline(cloud, plan.path_m) >= params.safety.r_safe_m);
+  CHECK(plan.reason.rfind("path ends ", 0) == 0);
+  CHECK(plan.reason.find("(r_safe 0.8 m)") != std::string::npos);
+}
+
+TEST_CASE("an opening too low for the UAV 2 m ahead blocks it", "[uav_planner]") {
+  PointSet cloud;
+  cloud.add_gate(2.0, 1.0, 2.0, kFloorZ + 3.0, kFloorZ + 9.0);
   const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, UavPlannerParams{});
   CHECK(plan.status == UavPlanStatus::blocked);
   CHECK(plan.path_m.empty());

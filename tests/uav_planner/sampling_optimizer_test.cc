@@ -83,16 +83,17 @@ TEST_CASE("a person below the UAV's altitude changes nothing", "[uav_planner]") 
 }
 
 TEST_CASE("walls of points on both sides too close: blocked, with the clearance", "[uav_planner]") {
-  // Pillars every 0.4 m across the tunnel at x = 15 leave no gap the sphere reaches.
+  // Pillars every 0.4 m across the tunnel at x = 3 leave no gap the sphere reaches,
+  // and less than safety.min_prefix_m before them.
   PointSet cloud;
-  for (double y = -4.0; y <= 4.0; y += 0.4) cloud.add_pillar(15.0, y, 0.1, kFloorZ + 7.0);
+  for (double y = -4.0; y <= 4.0; y += 0.4) cloud.add_pillar(3.0, y, 0.1, kFloorZ + 7.0);
   const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, UavPlannerParams{});
   CHECK(plan.status == UavPlanStatus::blocked);
   CHECK(plan.path_m.empty());
   CHECK(plan.reason.find("r_safe = 0.8") != std::string::npos);
 }
 
-TEST_CASE("random clutter: every ok path keeps r_safe and the sphere", "[uav_planner]") {
+TEST_CASE("random clutter: every ok or shortened path keeps r_safe and the sphere", "[uav_planner]") {
   std::srand(7);
   const UavPlannerParams params;
   int ok = 0;
@@ -104,11 +105,9 @@ TEST_CASE("random clutter: every ok path keeps r_safe and the sphere", "[uav_pla
       cloud.add_pillar(x, y, 0.15, kFloorZ + 4.0 + 3.0 * std::rand() / RAND_MAX);
     }
     const UavPlan plan = uav::plan(straight_ugv_path(), cloud.view(), kUp, params);
-    if (plan.status != UavPlanStatus::ok) {
-      CHECK(plan.status == UavPlanStatus::blocked);
-      continue;
-    }
-    ++ok;
+    if (plan.status == UavPlanStatus::blocked) continue;
+    REQUIRE(plan.status != UavPlanStatus::invalid_input);
+    ok += plan.status == UavPlanStatus::ok;
     CHECK(min_distance_to_polyline(cloud, plan.path_m) >= params.safety.r_safe_m);
     CHECK(max_sphere_distance(plan) <= params.reference.comm_radius_m + 1e-9);
   }

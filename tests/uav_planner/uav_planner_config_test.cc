@@ -20,13 +20,14 @@ std::string write_file(const std::string& name, const std::string& text) {
 TEST_CASE("a YAML file sets the fields it names; the rest keep their defaults", "[uav_planner]") {
   const std::string path = write_file("ok",
                                       "reference:\n  desired_height_m: 6.0\n"
-                                      "safety:\n  r_safe_m: 1.0\n  corridor_radius_m: 1.5\n"
+                                      "safety:\n  r_safe_m: 1.0\n  corridor_radius_m: 1.5\n  min_prefix_m: 8\n"
                                       "optimizer:\n  polar_samples: 12\n"
                                       "gate:\n  hold_m: 2.0\n  lintel_min_height_m: 3.7\n");
   const UavPlannerParams p = load_uav_planner_params(path);
   CHECK(p.reference.desired_height_m == 6.0);
   CHECK(p.safety.r_safe_m == 1.0);
   CHECK(p.safety.corridor_radius_m == 1.5);
+  CHECK(p.safety.min_prefix_m == 8.0);
   CHECK(p.optimizer.polar_samples == 12);
   CHECK(p.gate.hold_m == 2.0);
   CHECK(p.reference.comm_radius_m == 2.5);

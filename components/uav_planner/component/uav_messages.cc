@@ -22,6 +22,7 @@ bool host_is_big_endian() {
 msg::PlannerState planner_state_of(UavPlanStatus status) {
   switch (status) {
     case UavPlanStatus::ok: return msg::PLANNER_OK;
+    case UavPlanStatus::shortened: return msg::PLANNER_DEGRADED;
     case UavPlanStatus::blocked: return msg::PLANNER_STOPPED;
     case UavPlanStatus::invalid_input: return msg::PLANNER_INVALID_INPUT;
   }
@@ -31,6 +32,7 @@ msg::PlannerState planner_state_of(UavPlanStatus status) {
 msg::PathStatus path_status_of(UavPlanStatus status) {
   switch (status) {
     case UavPlanStatus::ok: return msg::PATH_VALID;
+    case UavPlanStatus::shortened: return msg::PATH_PARTIAL;
     case UavPlanStatus::blocked: return msg::PATH_BLOCKED;
     case UavPlanStatus::invalid_input: return msg::PATH_INVALID;
   }

@@ -16,9 +16,11 @@
 
 namespace flisp::uav {
 
-/// ok -> PLANNER_OK, blocked -> PLANNER_STOPPED, invalid_input -> PLANNER_INVALID_INPUT.
+/// ok -> PLANNER_OK, shortened -> PLANNER_DEGRADED, blocked -> PLANNER_STOPPED,
+/// invalid_input -> PLANNER_INVALID_INPUT.
 msg::PlannerState planner_state_of(UavPlanStatus status);
-/// ok -> PATH_VALID, blocked -> PATH_BLOCKED, invalid_input -> PATH_INVALID.
+/// ok -> PATH_VALID, shortened -> PATH_PARTIAL (valid up to its last pose),
+/// blocked -> PATH_BLOCKED, invalid_input -> PATH_INVALID.
 msg::PathStatus path_status_of(UavPlanStatus status);
 
 /// The UGV path's positions, in order.

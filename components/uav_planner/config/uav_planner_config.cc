@@ -31,6 +31,9 @@ void declare_uav_planner_params(core::ParameterDeclaration& d, UavPlannerParams&
           "eq. (30): r, the cylindrical corridor in which J1 penalises points [m]");
   d.field("safety.min_flight_height_m", s.min_flight_height_m,
           "the UAV never flies lower above the floor [m]");
+  d.field("safety.min_prefix_m", s.min_prefix_m,
+          "a path whose far part is unsafe is cut to its safe prefix when this long, "
+          "else blocked [m]");
   OptimizerParams& o = params.optimizer;
   d.field("optimizer.alpha", o.alpha, "eq. (27): weight of J1, safety");
   d.field("optimizer.beta", o.beta, "eq. (27): weight of J2, smoothness");
