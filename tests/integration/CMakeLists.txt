@@ -10,3 +10,7 @@ endforeach()
 # The swap test writes its PCD file with PCL, the independent implementation.
 target_link_libraries(integration_component_swap_test PRIVATE ${PCL_LIBRARIES})
 target_include_directories(integration_component_swap_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+# The demo test checks `flisp topic hz` against the producer's 10 Hz. Run beside
+# the mission benchmarks on two cores, the clouds reached the tool in bunches and it
+# read 14.7 Hz over its 2.5 s window, so the test runs alone.
+set_tests_properties(integration_two_process_demo_test PROPERTIES RUN_SERIAL TRUE)
