@@ -3,7 +3,7 @@
 # components live in component/. docs/baselines.md.
 flisp_library(flisp_baseline_local_map
   SOURCES local_map_params.cc obstacle_raster.cc inflation.cc goal_selection.cc
-    local_obstacle_map.cc
+    local_obstacle_map.cc baseline_frame.cc
   LIBS flisp_ugv_planner Eigen3::Eigen)
 # Method III: grid A*.
 flisp_library(flisp_astar_planner SOURCES grid_astar.cc astar_planner.cc

@@ -2,9 +2,8 @@
 
 #include <sstream>
 
-#include "components/baseline_planners/goal_selection.h"
+#include "components/baseline_planners/baseline_frame.h"
 #include "components/baseline_planners/grid_astar.h"
-#include "components/baseline_planners/local_obstacle_map.h"
 #include "components/path_metrics/path_metrics.h"
 #include "components/ugv_planner/param_check.h"
 
@@ -34,17 +33,8 @@ std::vector<Eigen::Vector3d> planar(const std::vector<Eigen::Vector2d>& xy) {
   return points;
 }
 
-void plan_on_map(const LocalObstacleMap& map, const AstarPlannerParams& params,
+void plan_on_map(const LocalObstacleMap& map, const GoalChoice& goal,
                  BaselinePlan& plan) {
-  const GoalChoice goal = choose_goal(map.grid, map.inflated, map.start, params.horizon_m,
-                                      params.map.inflation_radius_m);
-  if (!goal.found) {
-    plan.status = ugv::PlanStatus::stopped;
-    plan.reason = goal.reason;
-    return;
-  }
-  plan.goal_m =
-      to_lidar_frame_on_floor({Eigen::Vector2d::Zero(), map.grid.centre(goal.goal)}, map).back();
   const GridPath path = astar_8_connected(map.grid, map.inflated.blocked, map.start, goal.goal);
   plan.search_effort = path.expanded;
   if (!path.found) {  // the flood fill reached the goal, so A* must: a defect
@@ -74,18 +64,11 @@ void plan_frame(const ugv::CloudView& cloud, const Eigen::Vector3d& specific_for
     return;
   }
   LocalObstacleMap map;
-  if (std::string problem = build_local_map(cloud, specific_force_mps2, params.map,
-                                            params.horizon_m, map, plan.timings, plan.status);
-      !problem.empty()) {
-    plan.reason = problem;
-    return;
-  }
-  plan.obstacle_points = map.raster.obstacle_points;
-  plan.obstacle_cells = map.raster.obstacle_cells;
-  plan.unseen_cells = map.raster.unseen_cells;
-  plan.blocked_cells = map.inflated.blocked_cells;
+  if (!map_frame(cloud, specific_force_mps2, params.map, params.horizon_m, map, plan)) return;
   ugv::ScopedStageTimer search(plan.timings, "search");
-  plan_on_map(map, params, plan);
+  const std::optional<GoalChoice> goal =
+      goal_of_frame(map, params.horizon_m, params.map.inflation_radius_m, plan);
+  if (goal) plan_on_map(map, *goal, plan);
 }
 
 }  // namespace

@@ -14,9 +14,8 @@
 #include <mutex>
 #include <sstream>
 
-#include "components/baseline_planners/goal_selection.h"
+#include "components/baseline_planners/baseline_frame.h"
 #include "components/baseline_planners/informed_ellipse_sampler.h"
-#include "components/baseline_planners/local_obstacle_map.h"
 #include "components/path_metrics/path_metrics.h"
 #include "components/ugv_planner/param_check.h"
 
@@ -192,27 +191,11 @@ void plan_frame(const ugv::CloudView& cloud, const Eigen::Vector3d& specific_for
     return;
   }
   LocalObstacleMap map;
-  if (std::string problem = build_local_map(cloud, specific_force_mps2, params.map,
-                                            params.horizon_m, map, plan.timings, plan.status);
-      !problem.empty()) {
-    plan.reason = problem;
-    return;
-  }
-  plan.obstacle_points = map.raster.obstacle_points;
-  plan.obstacle_cells = map.raster.obstacle_cells;
-  plan.unseen_cells = map.raster.unseen_cells;
-  plan.blocked_cells = map.inflated.blocked_cells;
+  if (!map_frame(cloud, specific_force_mps2, params.map, params.horizon_m, map, plan)) return;
   ugv::ScopedStageTimer timer(plan.timings, "search");
-  const GoalChoice goal = choose_goal(map.grid, map.inflated, map.start, params.horizon_m,
-                                      params.map.inflation_radius_m);
-  if (!goal.found) {
-    plan.status = ugv::PlanStatus::stopped;
-    plan.reason = goal.reason;
-    return;
-  }
-  plan.goal_m =
-      to_lidar_frame_on_floor({Eigen::Vector2d::Zero(), map.grid.centre(goal.goal)}, map).back();
-  search(map, goal, params, plan);
+  const std::optional<GoalChoice> goal =
+      goal_of_frame(map, params.horizon_m, params.map.inflation_radius_m, plan);
+  if (goal) search(map, *goal, params, plan);
 }
 
 }  // namespace
