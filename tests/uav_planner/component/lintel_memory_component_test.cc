@@ -7,12 +7,9 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
-#include <deque>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
-#include <variant>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -27,95 +24,14 @@
 #include "flisp/msg/planner_status.h"
 #include "flisp/msg/point_cloud.h"
 #include "tests/support/child_process.h"
+#include "tests/uav_planner/component/planner_io.h"
 #include "tests/uav_planner/sim_frames.h"
 #include "tests/uav_planner/sluice_gate_lintel.h"
 
 namespace flisp::uav::test {
 namespace {
 
-using Outgoing = std::variant<msg::Odometry, msg::PointCloud, msg::Path>;
-
 constexpr double kRSafe = 0.8;  // the planner's default r_safe
-
-struct Exchange {
-  std::mutex mutex;
-  std::deque<Outgoing> outbox;
-  std::vector<msg::Path> paths;
-  std::vector<msg::PlannerStatus> statuses;
-  void send(Outgoing m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    outbox.push_back(std::move(m));
-  }
-  std::optional<std::pair<msg::Path, msg::PlannerStatus>> result(core::TimeNs stamp) {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::optional<msg::Path> path;
-    for (const msg::Path& p : paths) {
-      if (core::stamp_of(p) == stamp) path = p;
-    }
-    for (const msg::PlannerStatus& s : statuses) {
-      if (path && core::stamp_of(s) == stamp) return std::make_pair(*path, s);
-    }
-    return std::nullopt;
-  }
-};
-
-Exchange& exchange() {
-  static Exchange instance;
-  return instance;
-}
-
-// Publishes the queued messages in order, one every 5 ms.
-class LintelFeeder : public core::Component {
- public:
-  explicit LintelFeeder(core::ComponentContext& context) : Component(context) {
-    odometry_ = declare_output<msg::Odometry>("odometry");
-    cloud_ = declare_output<msg::PointCloud>("cloud");
-    path_ = declare_output<msg::Path>("ugv_path");
-    declare_timer("feed", 0.005, [this] {
-      std::optional<Outgoing> next;
-      {
-        std::lock_guard<std::mutex> lock(exchange().mutex);
-        if (exchange().outbox.empty()) return;
-        next = std::move(exchange().outbox.front());
-        exchange().outbox.pop_front();
-      }
-      if (auto* odometry = std::get_if<msg::Odometry>(&*next)) {
-        odometry_.publish(std::move(*odometry));
-      } else if (auto* cloud = std::get_if<msg::PointCloud>(&*next)) {
-        cloud_.publish(std::move(*cloud));
-      } else {
-        path_.publish(std::get<msg::Path>(std::move(*next)));
-      }
-    });
-  }
-
- private:
-  core::Output<msg::Odometry> odometry_;
-  core::Output<msg::PointCloud> cloud_;
-  core::Output<msg::Path> path_;
-};
-
-class LintelSink : public core::Component {
- public:
-  explicit LintelSink(core::ComponentContext& context) : Component(context) {
-    const core::QoS queue{core::Reliability::kReliable, core::Durability::kVolatile, 50,
-                          core::WhenBusy::kQueue};
-    declare_input<msg::Path>(
-        "path",
-        [](const core::MessagePtr<msg::Path>& p) {
-          std::lock_guard<std::mutex> lock(exchange().mutex);
-          exchange().paths.push_back(*p);
-        },
-        queue);
-    declare_input<msg::PlannerStatus>(
-        "status",
-        [](const core::MessagePtr<msg::PlannerStatus>& s) {
-          std::lock_guard<std::mutex> lock(exchange().mutex);
-          exchange().statuses.push_back(*s);
-        },
-        queue);
-  }
-};
 
 std::string deployment_yaml(int domain_id) {
   return "name: lintel_memory_test\n"
@@ -124,14 +40,14 @@ std::string deployment_yaml(int domain_id) {
          "processes:\n"
          "  - name: only\n"
          "    components:\n"
-         "      - {name: feeder, type: test/lintel_feeder,\n"
+         "      - {name: feeder, type: test/uav_feeder,\n"
          "         remap: {odometry: ugv/odometry, cloud: lidar/points, ugv_path: ugv/path}}\n"
          "      - name: planner\n"
          "        type: uav/flisp_planner\n"
          "        params: {use_centreline: false, mount: {x_m: 0.3, z_m: 1.1}}\n"
          "        remap: {odometry: ugv/odometry, cloud: lidar/points, ugv_path: ugv/path,\n"
          "                path: uav/path, status: uav/status}\n"
-         "      - {name: sink, type: test/lintel_sink, remap: {path: uav/path, status: uav/status}}\n";
+         "      - {name: sink, type: test/uav_sink, remap: {path: uav/path, status: uav/status}}\n";
 }
 
 msg::Header header_at(core::TimeNs stamp, const std::string& frame) {
@@ -270,8 +186,3 @@ TEST_CASE("uav/flisp_planner without odometry, or with none near the cloud's sta
 
 }  // namespace
 }  // namespace flisp::uav::test
-
-FLISP_REGISTER_COMPONENT("test/lintel_feeder", flisp::uav::test::LintelFeeder,
-                         "publishes the odometry, clouds and UGV paths a test queues")
-FLISP_REGISTER_COMPONENT("test/lintel_sink", flisp::uav::test::LintelSink,
-                         "keeps the UAV planner's paths and statuses")

@@ -5,11 +5,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <deque>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "core/clock.h"
@@ -21,96 +18,11 @@
 #include "flisp/msg/planner_status.h"
 #include "flisp/msg/point_cloud.h"
 #include "tests/support/child_process.h"
+#include "tests/uav_planner/component/planner_io.h"
 #include "tests/uav_planner/sim_frames.h"
 
 namespace flisp::uav::test {
 namespace {
-
-// What the feeder publishes: a cloud, a UGV path or a centreline.
-struct Centreline {
-  msg::Path path;
-};
-using Outgoing = std::variant<msg::PointCloud, msg::Path, Centreline>;
-
-struct Exchange {
-  std::mutex mutex;
-  std::deque<Outgoing> outbox;
-  std::vector<msg::Path> paths;
-  std::vector<msg::PlannerStatus> statuses;
-  void send(Outgoing m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    outbox.push_back(std::move(m));
-  }
-  std::optional<std::pair<msg::Path, msg::PlannerStatus>> result(core::TimeNs stamp) {
-    std::lock_guard<std::mutex> lock(mutex);
-    std::optional<msg::Path> path;
-    for (const msg::Path& p : paths) {
-      if (core::stamp_of(p) == stamp) path = p;
-    }
-    for (const msg::PlannerStatus& s : statuses) {
-      if (path && core::stamp_of(s) == stamp) return std::make_pair(*path, s);
-    }
-    return std::nullopt;
-  }
-};
-
-Exchange& exchange() {
-  static Exchange instance;
-  return instance;
-}
-
-// Publishes the queued messages in order, one every 5 ms.
-class UavFeeder : public core::Component {
- public:
-  explicit UavFeeder(core::ComponentContext& context) : Component(context) {
-    cloud_ = declare_output<msg::PointCloud>("cloud");
-    path_ = declare_output<msg::Path>("ugv_path");
-    centreline_ = declare_output<msg::Path>("centreline");
-    declare_timer("feed", 0.005, [this] {
-      std::optional<Outgoing> next;
-      {
-        std::lock_guard<std::mutex> lock(exchange().mutex);
-        if (exchange().outbox.empty()) return;
-        next = std::move(exchange().outbox.front());
-        exchange().outbox.pop_front();
-      }
-      if (auto* cloud = std::get_if<msg::PointCloud>(&*next)) {
-        cloud_.publish(std::move(*cloud));
-      } else if (auto* path = std::get_if<msg::Path>(&*next)) {
-        path_.publish(std::move(*path));
-      } else {
-        centreline_.publish(std::get<Centreline>(std::move(*next)).path);
-      }
-    });
-  }
-
- private:
-  core::Output<msg::PointCloud> cloud_;
-  core::Output<msg::Path> path_;
-  core::Output<msg::Path> centreline_;
-};
-
-class UavSink : public core::Component {
- public:
-  explicit UavSink(core::ComponentContext& context) : Component(context) {
-    const core::QoS queue{core::Reliability::kReliable, core::Durability::kVolatile, 50,
-                          core::WhenBusy::kQueue};
-    declare_input<msg::Path>(
-        "path",
-        [](const core::MessagePtr<msg::Path>& p) {
-          std::lock_guard<std::mutex> lock(exchange().mutex);
-          exchange().paths.push_back(*p);
-        },
-        queue);
-    declare_input<msg::PlannerStatus>(
-        "status",
-        [](const core::MessagePtr<msg::PlannerStatus>& s) {
-          std::lock_guard<std::mutex> lock(exchange().mutex);
-          exchange().statuses.push_back(*s);
-        },
-        queue);
-  }
-};
 
 std::string deployment_yaml(int domain_id) {
   return "name: uav_planner_test\n"
@@ -231,8 +143,3 @@ TEST_CASE("uav/flisp_planner: a UGV path, its cloud and centreline give a UAV pa
 
 }  // namespace
 }  // namespace flisp::uav::test
-
-FLISP_REGISTER_COMPONENT("test/uav_feeder", flisp::uav::test::UavFeeder,
-                         "publishes the clouds, UGV paths and centrelines a test queues")
-FLISP_REGISTER_COMPONENT("test/uav_sink", flisp::uav::test::UavSink,
-                         "keeps the UAV planner's paths and statuses")
