@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* kUsage =
-    "usage: flisp bench uav [--frames N] [--no-centreline] [--lintel-memory]\n"
+    "usage: flisp bench uav [--frames N] [--no-centreline] [--lintel-memory] [--dump FILE]\n"
     "  the FLISP UAV planner on one thread over simulated OS1-64 sweeps (64 x 1024) of six\n"
     "  worlds (straight, people, left turn, consecutive curves, sluice gate both ways), four\n"
     "  stations each, with the UGV planner's path and tunnel centreline on each sweep (made\n"
@@ -37,7 +38,10 @@ const char* kUsage =
     "                   that predate the centreline input\n"
     "  --lintel-memory  each cycle also recalls the lintel points of the earlier cycles of its\n"
     "                   scenario into the sweep and remembers the sweep's own (a LintelMemory\n"
-    "                   per scenario, the sweeps' poses as odometry, 0.1 s a cycle), timed\n";
+    "                   per scenario, the sweeps' poses as odometry, 0.1 s a cycle), timed\n"
+    "  --dump FILE      also writes every measured cycle's plan to FILE (status, reason, counts,\n"
+    "                   clearance, gate and every waypoint to 17 digits), untimed: two builds\n"
+    "                   plan identically when their dumps are equal\n";
 
 constexpr double kTargetMedianMs = 0.1;
 constexpr int kWarmupCycles = 200;
@@ -74,13 +78,31 @@ double quantile(std::vector<double> values, double q) {
   return values[std::min(values.size() - 1, static_cast<std::size_t>(q * values.size()))];
 }
 
+// One cycle's plan as text, every number to 17 significant digits.
+void dump_plan(std::ostream& out, uint64_t cycle, const uav::UavPlan& plan) {
+  out << std::setprecision(17) << "cycle " << cycle << " " << uav::to_string(plan.status) << " | "
+      << plan.reason << "\n  corridor " << plan.corridor_points << " neighbours " << plan.neighbour_points
+      << " non_finite " << plan.non_finite_points << " remembered " << plan.remembered_points
+      << " truncated_at " << plan.truncated_at_m << " clearance " << plan.optimizer.min_clearance_m
+      << " moves " << plan.optimizer.moves << " sweeps " << plan.optimizer.sweeps << "\n  gate "
+      << plan.gate.lintel_points << " " << plan.gate.dived_waypoints << " " << plan.gate.lowest_lintel_height_m
+      << " " << plan.gate.lowest_waypoint_height_m << " " << plan.gate.first_station_m << " "
+      << plan.gate.last_station_m << " lintel points " << plan.lintel_points_m.size() << "\n";
+  for (const Eigen::Vector3d& w : plan.path_m) out << "  " << w.x() << " " << w.y() << " " << w.z() << "\n";
+}
+
 std::string fixed(double value, int digits) {
   std::ostringstream text;
   text << std::fixed << std::setprecision(digits) << value;
   return text.str();
 }
 
-int run(uint64_t frames, bool centreline, bool lintel_memory) {
+int run(uint64_t frames, bool centreline, bool lintel_memory, const std::string& dump_path) {
+  std::ofstream dump;
+  if (!dump_path.empty()) {
+    dump.open(dump_path);
+    if (!dump) throw std::runtime_error("cannot write " + dump_path);
+  }
   std::vector<Sweep> sweeps;
   for (std::size_t s = 0; s < std::size(kScenarios); ++s) {
     const Scenario& scenario = kScenarios[s];
@@ -118,6 +140,7 @@ int run(uint64_t frames, bool centreline, bool lintel_memory) {
     if (lintel_memory) memory.remember(plan.lintel_points_m, odom_from_lidar, time_s);
     const double elapsed = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     if (i < kWarmupCycles) continue;
+    if (dump.is_open()) dump_plan(dump, i, plan);
     total_ms.push_back(elapsed);
     scenario_ms[sweep.scenario].push_back(elapsed);
     ++scenario_status[sweep.scenario][uav::to_string(plan.status)];
@@ -180,6 +203,7 @@ int uav_bench(const Args& args) {
   uint64_t frames = 5000;
   bool centreline = true;
   bool lintel_memory = false;
+  std::string dump_path;
   for (std::size_t i = 1; i < args.size(); ++i) {
     if (args[i] == "--help" || args[i] == "-h") {
       std::cout << kUsage;
@@ -188,6 +212,8 @@ int uav_bench(const Args& args) {
       centreline = false;
     } else if (args[i] == "--lintel-memory") {
       lintel_memory = true;
+    } else if (args[i] == "--dump" && i + 1 < args.size()) {
+      dump_path = args[++i];
     } else if (args[i] == "--frames" && i + 1 < args.size()) {
       const std::string& text = args[++i];
       if (!parse_number(text, 100'000'000, frames) || frames < 1) {
@@ -200,7 +226,7 @@ int uav_bench(const Args& args) {
     }
   }
   try {
-    return run(frames, centreline, lintel_memory);
+    return run(frames, centreline, lintel_memory, dump_path);
   } catch (const std::exception& error) {
     std::cerr << "flisp bench uav: " << error.what() << "\n";
     return kExitFailure;

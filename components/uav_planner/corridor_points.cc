@@ -18,6 +18,12 @@ constexpr std::size_t kRowSamples = 8;
 // Samples spreading more than this are not one beam: the row is read in full.
 // It is also the margin added to the sampled elevations before culling.
 constexpr float kElevationTolerance = 0.02f;  // in sin(elevation), ~1.1 deg
+// The pass asks for the cloud this far ahead of the point it reads: with the
+// hardware prefetcher alone it waits for memory about a quarter of the time
+// (the upward half of a synthetic 64 x 1024 sweep not in cache: 0.064 ms, with
+// this 0.047 ms; 4 KB ahead 0.050 ms, 12 KB 0.046 ms).
+constexpr std::size_t kStreamAheadBytes = 8192;
+constexpr std::size_t kCacheLine = 64;
 // Samples nearer than this say little about the direction (beam origin offset).
 constexpr float kMinSampleRange = 0.5f;
 
@@ -77,7 +83,7 @@ class CorridorTest {
                  lanes::Mask candidate, std::vector<CorridorPoint>& out) const {
     const lanes::Floats a = x * e1_.x() + (y * e1_.y() + z * e1_.z());
     const lanes::Floats b = x * e2_.x() + (y * e2_.y() + z * e2_.z());
-    const lanes::Mask segment = grid_.segments_at(a, b, candidate);
+    const lanes::Mask segment = grid_.segments_in_reach(a, b, candidate);
     if (lanes::none(segment >= 0)) return;
     for (std::size_t k = 0; k < lanes::kCount; ++k) {
       if (segment[k] < 0) continue;
@@ -113,6 +119,13 @@ std::size_t scan_row(const ugv::CloudView& cloud, std::size_t row, std::size_t b
   lanes::Mask non_finite{};
   for (std::size_t k = 0; k < blocks; ++k, px += block_step, py += block_step, pz += block_step) {
     lanes::Floats x, y, z;
+    for (std::size_t line = 0; line < block_step; line += kCacheLine) {
+      __builtin_prefetch(px + kStreamAheadBytes + line);
+      if constexpr (!kConsecutive) {
+        __builtin_prefetch(py + kStreamAheadBytes + line);
+        __builtin_prefetch(pz + kStreamAheadBytes + line);
+      }
+    }
     if constexpr (kConsecutive) {
       lanes::load_xyz_consecutive(px, step, x, y, z);
     } else {

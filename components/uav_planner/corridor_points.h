@@ -69,7 +69,9 @@ double max_up_component(const ElevationRange& elevation, const Eigen::Vector3d& 
 /// unorganized clouds, are read in full. `cull_rows = false` reads every row (the
 /// reference the tests compare with). Non-finite points are counted in the rows read.
 /// The kept points, their order and the count are those of testing the points one
-/// by one in row-major order, in the same float operations.
+/// by one in row-major order, in the same float operations. `grid` must have been
+/// built with a reach of at least lateral_reach_m + corridor_radius_m (its quarter
+/// cells reject points beyond its reach); the pass evaluates the cells it looks up.
 CorridorScan gather_corridor_points(const ugv::CloudView& cloud, const PathGrid& grid,
                                     const Eigen::Vector3d& up, const CorridorReach& reach,
                                     std::vector<CorridorPoint>& out, bool cull_rows = true);
