@@ -156,6 +156,9 @@ TEST_CASE("a closed gate: stopped with an empty blocked path; an unreadable clou
   broken.fields(fields);
   harness().send(std::move(broken));
   harness().send(imu_at(1001.0, straight_scan().specific_force_mps2()));
+  // Its answer first: the planner's cloud input keeps only the latest cloud, so
+  // a 1002 sent while it is busy (a loaded machine) would replace 1001 unseen.
+  REQUIRE(harness().wait_for_path(1001.0));
   harness().send(to_cloud(straight_scan(), 1002.0));
   harness().send(imu_at(1002.0, straight_scan().specific_force_mps2()));
   REQUIRE(harness().wait_for_path(1002.0));
