@@ -19,6 +19,7 @@ QoS QoSOverride::apply_to(QoS qos) const {
   if (durability) qos.durability = *durability;
   if (depth) qos.depth = *depth;
   if (when_busy) qos.when_busy = *when_busy;
+  if (run_inline) qos.run_inline = *run_inline;
   return qos;
 }
 
@@ -327,7 +328,7 @@ QoSOverride read_qos_override(const Reader& reader, const Entry& entry,
                               const SourceLocation& where) {
   QoSOverride qos;
   qos.where = where;
-  reader.expect_keys(entry, {"reliability", "durability", "depth", "when_busy"});
+  reader.expect_keys(entry, {"reliability", "durability", "depth", "when_busy", "run_inline"});
   if (const auto e = reader.find(entry, "reliability")) {
     qos.reliability = reader.choice<Reliability>(
         *e, {{to_string(Reliability::kReliable), Reliability::kReliable},
@@ -346,6 +347,7 @@ QoSOverride read_qos_override(const Reader& reader, const Entry& entry,
         reader.choice<WhenBusy>(*e, {{to_string(WhenBusy::kKeepLatest), WhenBusy::kKeepLatest},
                                      {to_string(WhenBusy::kQueue), WhenBusy::kQueue}});
   }
+  if (const auto e = reader.find(entry, "run_inline")) qos.run_inline = reader.boolean(*e);
   return qos;
 }
 

@@ -23,6 +23,7 @@ struct QoSOverride {
   std::optional<Durability> durability;
   std::optional<uint32_t> depth;
   std::optional<WhenBusy> when_busy;
+  std::optional<bool> run_inline;
   SourceLocation where;
 
   QoS apply_to(QoS qos) const;

@@ -116,9 +116,10 @@ class Checker {
       if (declared == nullptr) {
         problem(qos.where,
                 label(spec) + ": qos key '" + port + "' is not a port; " + port_list(context));
-      } else if (!declared->is_input && qos.when_busy) {
-        problem(qos.where, label(spec) + ": qos." + port + ".when_busy applies to inputs only; '" +
-                               port + "' is an output");
+      } else if (!declared->is_input && (qos.when_busy || qos.run_inline)) {
+        const char* key = qos.when_busy ? "when_busy" : "run_inline";
+        problem(qos.where, label(spec) + ": qos." + port + "." + key +
+                               " applies to inputs only; '" + port + "' is an output");
       }
     }
   }

@@ -34,7 +34,8 @@ std::string to_string(WhenBusy value) {
 
 std::string to_string(const QoS& qos) {
   return "reliability=" + to_string(qos.reliability) + " durability=" + to_string(qos.durability) +
-         " depth=" + std::to_string(qos.depth) + " when_busy=" + to_string(qos.when_busy);
+         " depth=" + std::to_string(qos.depth) + " when_busy=" + to_string(qos.when_busy) +
+         (qos.run_inline ? " run_inline" : "");
 }
 
 }  // namespace flisp::core

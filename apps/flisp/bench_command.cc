@@ -18,7 +18,8 @@ namespace flisp::apps {
 namespace {
 
 const char* kUsage =
-    "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--json FILE]\n"
+    "usage: flisp bench transport [--quick] [--messages N] [--domain N] [--depth N] [--run-inline]\n"
+    "                             [--json FILE]\n"
     "       flisp bench ugv [--frames N]\n"
     "       flisp bench sim [--frames N] [--world FILE]\n"
     "       flisp bench uav [--frames N]\n"
@@ -34,6 +35,8 @@ const char* kUsage =
     "  --messages N  messages per fixed-rate step (default 200, quick 10)\n"
     "  --domain N    DDS domain of the benchmark (default 90)\n"
     "  --depth N     history and input-queue depth of the measured port, all cases (default 4)\n"
+    "  --run-inline  the framework sinks' input runs inline (QoS run_inline): the handler on\n"
+    "                the delivering thread when the sink is idle, no wake-up of its own thread\n"
     "  --json FILE   also write the results as JSON\n"
     "  ugv         the FLISP UGV planner on one thread over 8 synthetic OS1-64 scans\n"
     "              (64 x 1024: straight, yawed, bends, people, water holes): per-stage and\n"
@@ -124,6 +127,8 @@ int bench_command(const Args& args) {
         return kExitUsage;
       }
       options.depth = static_cast<uint32_t>(number);
+    } else if (arg == "--run-inline") {
+      options.run_inline = true;
     } else if (arg == "--json" && has_value) {
       options.json_file = args[++i];
     } else if (arg == "--role" && has_value) {
@@ -142,7 +147,7 @@ int bench_command(const Args& args) {
   if (role == "sink" || role == "raw-sink") {
     return bench::run_transport_sink(
         role == "sink" ? bench::SinkKind::kFramework : bench::SinkKind::kRawDds, options.domain_id,
-        options.depth, cancelled);
+        options.depth, options.run_inline, cancelled);
   }
   if (!role.empty()) {
     std::cerr << "flisp bench: unknown --role '" << role << "' (sink, raw-sink)\n";

@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "core/runtime/dds_settings.h"
+#include "core/runtime/message_pool.h"
 #include "core/runtime/serialized_type.h"
 
 namespace flisp::core::runtime {
@@ -427,18 +428,22 @@ std::unique_ptr<DdsReader> DdsDomain::create_reader(
     const std::string& topic, const TypeInfo& type, const QoS& qos,
     std::function<void(const ErasedMessage&, const SampleSource&)> on_message) {
   dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
-  auto destroy = type.delete_data;
+  // A few idle messages cover a handler that keeps the latest sample and a
+  // short queue; beyond that, released messages are freed.
+  constexpr std::size_t kIdleMessages = 4;
+  auto pool = MessagePool::make(type.create_data, type.delete_data, kIdleMessages);
   Impl* domain = impl_.get();
   return std::make_unique<Reader>(
-      *impl_, topic, dds_topic, qos, type.create_data, destroy,
-      [domain, destroy, on_message = std::move(on_message)](void* data, const dds::SampleInfo& info) {
+      *impl_, topic, dds_topic, qos, [pool] { return pool->acquire(); },
+      [pool](void* data) { pool->release(data); },
+      [domain, pool, on_message = std::move(on_message)](void* data, const dds::SampleInfo& info) {
         SampleSource source;
         source.source_time_ns = to_ns(info.source_timestamp);
         {
           std::lock_guard<std::mutex> lock(domain->discovery_mutex);
           source.from_peer = domain->is_peer(info.sample_identity.writer_guid().guidPrefix);
         }
-        on_message(ErasedMessage(data, destroy), source);
+        on_message(pool->share(data), source);
       });
 }
 

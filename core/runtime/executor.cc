@@ -46,33 +46,54 @@ void Executor::stop() {
   }
   wake_.notify_all();
   if (thread_.joinable()) thread_.join();
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
+  // A handler running inline on another thread finishes first.
+  idle_.wait(lock, [this] { return !busy_; });
   queue_.clear();
   for (Input& input : inputs_) input.pending.clear();
   idle_.notify_all();
 }
 
 void Executor::post_message(std::size_t index, const ErasedMessage& message) {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    Input& input = inputs_[index];
-    input.counters->received.fetch_add(1, std::memory_order_relaxed);
-    if (!accepting_ || failed_) return;
-    work_accepted_.fetch_add(1);
-    const std::size_t limit =
-        input.qos.when_busy == WhenBusy::kKeepLatest ? 1 : std::max<uint32_t>(1, input.qos.depth);
-    if (input.pending.size() >= limit) {
-      // The oldest unhandled message makes room; its queued work item stays
-      // and will take the next message in line.
-      input.pending.pop_front();
-      input.counters->dropped.fetch_add(1, std::memory_order_relaxed);
-      input.pending.push_back(message);
-      return;
-    }
-    input.pending.push_back(message);
-    queue_.push_back(Work{Work::kInput, index, {}});
+  std::unique_lock<std::mutex> lock(mutex_);
+  Input& input = inputs_[index];
+  input.counters->received.fetch_add(1, std::memory_order_relaxed);
+  if (!accepting_ || failed_) return;
+  work_accepted_.fetch_add(1);
+  if (input.qos.run_inline && inline_allowed_ && queue_.empty() && !busy_) {
+    run_inline(lock, input, message);
+    return;
   }
+  const std::size_t limit =
+      input.qos.when_busy == WhenBusy::kKeepLatest ? 1 : std::max<uint32_t>(1, input.qos.depth);
+  if (input.pending.size() >= limit) {
+    // The oldest unhandled message makes room; its queued work item stays
+    // and will take the next message in line.
+    input.pending.pop_front();
+    input.counters->dropped.fetch_add(1, std::memory_order_relaxed);
+    input.pending.push_back(message);
+    return;
+  }
+  input.pending.push_back(message);
+  queue_.push_back(Work{Work::kInput, index, {}});
+  lock.unlock();
   wake_.notify_one();
+}
+
+void Executor::run_inline(std::unique_lock<std::mutex>& lock, Input& input,
+                          const ErasedMessage& message) {
+  // busy_ keeps the executor thread (and any other inline caller) off until
+  // this handler returns: one handler at a time, as on the executor thread.
+  busy_ = true;
+  lock.unlock();
+  run([&input, &message] { input.handler(message); });
+  lock.lock();
+  busy_ = false;
+  // Work posted meanwhile waited for this handler (loop()'s predicate).
+  if (!queue_.empty()) wake_.notify_one();
+  // Notified with the lock held: stop() may return (and the executor be
+  // destroyed) as soon as it can see busy_ false.
+  if (queue_.empty() || failed_) idle_.notify_all();
 }
 
 void Executor::post_timer(std::size_t index) {
@@ -109,7 +130,8 @@ void Executor::wait_idle() {
 void Executor::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    wake_.wait(lock, [this] { return !running_ || !queue_.empty(); });
+    // While a handler runs inline on another thread (busy_), queued work waits.
+    wake_.wait(lock, [this] { return !running_ || (!queue_.empty() && !busy_); });
     if (!running_) break;
     Work work = std::move(queue_.front());
     queue_.pop_front();

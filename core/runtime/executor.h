@@ -47,8 +47,14 @@ class Executor {
   /// Finishes the running handler, discards pending work and joins the thread.
   void stop();
 
-  /// Thread-safe; applies the input's when-busy policy.
+  /// Thread-safe; applies the input's when-busy policy. An input with
+  /// QoS::run_inline runs its handler here, on the caller's thread, when the
+  /// executor is idle (nothing queued or running), unless disable_inline().
   void post_message(std::size_t input, const ErasedMessage& message);
+  /// Every handler runs on the executor thread from now on, whatever the
+  /// inputs' run_inline (lock-step: StepGate::open delivers under its lock, and
+  /// an inline handler that publishes would re-enter it).
+  void disable_inline() { inline_allowed_ = false; }
   /// Thread-safe; a timer whose previous tick has not run yet is not queued
   /// twice (the missed tick is counted).
   void post_timer(std::size_t timer);
@@ -88,6 +94,8 @@ class Executor {
 
   void loop();
   void run(const std::function<void()>& body);
+  /// post_message()'s inline case; `lock` holds mutex_ on entry and on return.
+  void run_inline(std::unique_lock<std::mutex>& lock, Input& input, const ErasedMessage& message);
 
   std::string name_;
   std::function<void(const std::string&)> on_failure_;
@@ -99,7 +107,8 @@ class Executor {
   std::condition_variable idle_;
   bool running_ = false;
   bool accepting_ = false;  // messages and timer ticks are queued (close_inputs())
-  bool busy_ = false;
+  bool busy_ = false;  // a handler, timer or task runs (on the executor thread or inline)
+  std::atomic<bool> inline_allowed_{true};
   std::atomic<bool> failed_{false};
   std::atomic<uint64_t> missed_timer_ticks_{0};
   std::atomic<uint64_t> work_accepted_{0};  // incremented with the queue's mutex held

@@ -145,7 +145,10 @@ void Process::Impl::build() {
         std::string(kLogTopic)}) {
     bus.exclude_from_accounting(topic);
   }
-  if (deployment.clock.mode == ClockMode::kLockstep) bus.set_lockstep(clock);
+  if (deployment.clock.mode == ClockMode::kLockstep) {
+    bus.set_lockstep(clock);
+    for (auto& component : components) component->executor().disable_inline();
+  }
   bus.connect();
   logger.set_writer(log_writer.get());
   for (auto& component : components) {

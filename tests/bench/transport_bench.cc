@@ -93,10 +93,13 @@ constexpr double kMiB = 1024.0 * 1024.0;
 
 // The QoS of the measured port on both sides (and of the raw writer/reader):
 // reliable, volatile, `depth` deep (4 by default, as the demo's cloud monitor),
-// queued. The components declare the default; the deployment overrides the depth.
-core::QoS bench_qos(uint32_t depth) {
-  return {core::Reliability::kReliable, core::Durability::kVolatile, depth,
-          core::WhenBusy::kQueue};
+// queued. The components declare the default; the deployment overrides the depth
+// and, with --run-inline, makes the framework sinks' input run inline.
+core::QoS bench_qos(uint32_t depth, bool run_inline = false) {
+  core::QoS qos{core::Reliability::kReliable, core::Durability::kVolatile, depth,
+                core::WhenBusy::kQueue};
+  qos.run_inline = run_inline;
+  return qos;
 }
 constexpr uint32_t kDefaultDepth = 4;
 
@@ -263,8 +266,10 @@ class BenchSink : public core::Component {
 // ---------------------------------------------------------------------------
 // The deployment both framework cases load (parent and child parse the same text).
 
-std::string deployment_yaml(uint32_t domain_id, uint32_t depth) {
+std::string deployment_yaml(uint32_t domain_id, uint32_t depth, bool run_inline) {
   const std::string qos = ", qos: {cloud: {depth: " + std::to_string(depth) + "}}";
+  const std::string sink_qos = ", qos: {cloud: {depth: " + std::to_string(depth) +
+                               (run_inline ? ", run_inline: true" : "") + "}}";
   return "name: bench_transport\n"
          "domain_id: " + std::to_string(domain_id) + "\n"
          "transport: {interfaces: [127.0.0.1]}\n"
@@ -274,7 +279,7 @@ std::string deployment_yaml(uint32_t domain_id, uint32_t depth) {
          "      - {name: inproc_source, type: bench/transport_source, remap: {cloud: " +
          kInProcessTopic + "}" + qos + "}\n"
          "      - {name: inproc_sink, type: bench/transport_sink, remap: {cloud: " +
-         kInProcessTopic + "}" + qos + "}\n"
+         kInProcessTopic + "}" + sink_qos + "}\n"
          "  - name: source\n"
          "    components:\n"
          "      - {name: source, type: bench/transport_source, remap: {cloud: " + kCloudTopic +
@@ -282,11 +287,12 @@ std::string deployment_yaml(uint32_t domain_id, uint32_t depth) {
          "  - name: sink\n"
          "    components:\n"
          "      - {name: sink, type: bench/transport_sink, remap: {cloud: " + kCloudTopic + "}" +
-         qos + "}\n";
+         sink_qos + "}\n";
 }
 
-core::Deployment bench_deployment(uint32_t domain_id, uint32_t depth) {
-  return core::parse_deployment(deployment_yaml(domain_id, depth), "bench_transport (built in)");
+core::Deployment bench_deployment(uint32_t domain_id, uint32_t depth, bool run_inline) {
+  return core::parse_deployment(deployment_yaml(domain_id, depth, run_inline),
+                                "bench_transport (built in)");
 }
 
 msg::PointCloud make_cloud(uint32_t bytes) {
@@ -1011,10 +1017,11 @@ std::vector<std::string> deserialisation_findings(uint64_t repetitions) {
     lines.push_back(
         "CDR, " + size_label(bytes) + " cloud (p50 of " + std::to_string(repetitions) +
         "): serialise " + latency_text(percentile(serialise, 0.5) / 1e3) +
-        "; deserialise into a new message (create_data, as DdsDomain's Reader does per sample) " +
+        "; deserialise into a new message (create_data) " +
         latency_text(percentile(fresh, 0.5) / 1e3) + " vs into a reused message " +
         latency_text(percentile(reused, 0.5) / 1e3) + " (fastcdr resize() zero-fills a new " +
-        "vector before copying); delete " + latency_text(percentile(deleting, 0.5) / 1e3));
+        "vector before copying; DdsDomain's Reader reuses the messages its handlers let go of, "
+        "message_pool.h); delete " + latency_text(percentile(deleting, 0.5) / 1e3));
   }
   return lines;
 }
@@ -1116,7 +1123,9 @@ void write_json(const std::string& path, const TransportBenchReport& report, con
       << json_escape(info.load_end) << "\",\n  \"quick\": " << (options.quick ? "true" : "false")
       << ",\n  \"messages_per_fixed_step\": " << plan.messages
       << ",\n  \"domain_id\": " << options.domain_id << ",\n  \"qos\": \""
-      << json_escape(core::to_string(bench_qos(options.depth))) << "\",\n  \"table\": [\n";
+      << json_escape(core::to_string(bench_qos(options.depth, options.run_inline)))
+      << "\",\n  \"run_inline\": " << (options.run_inline ? "true" : "false")
+      << ",\n  \"table\": [\n";
   for (std::size_t i = 0; i < report.table.size(); ++i) {
     out << "    " << step_json(report.table[i]) << (i + 1 < report.table.size() ? ",\n" : "\n");
   }
@@ -1233,13 +1242,17 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   IgnoreSigpipe ignore_sigpipe;
   ShmCleanup shm_cleanup;
   RunInfo info{utc_now(), machine_text(), read_first_line("/proc/loadavg"), ""};
-  const core::Deployment deployment = bench_deployment(options.domain_id, options.depth);
+  const core::Deployment deployment =
+      bench_deployment(options.domain_id, options.depth, options.run_inline);
   const core::QoS qos = bench_qos(options.depth);
 
   out << "# flisp bench transport\n\n"
       << "date " << info.date_utc << "; machine: " << info.machine << "; load average "
       << info.load_start << "\n"
       << "flisp::msg::PointCloud, data of 1 KiB and 1 MiB; port QoS " << core::to_string(qos)
+      << (options.run_inline ? "; the framework sinks' input run_inline (handler on the "
+                               "delivering thread when idle)"
+                             : "; the framework sinks' handler on its component's thread")
       << "; DDS domain " << options.domain_id << "; transport: shared memory "
       << (deployment.transport.shm_segment_bytes >> 20) << " MiB segment + UDP on 127.0.0.1\n"
       << plan.messages << " messages at 10 Hz and at 20 Hz, then a rate ladder ("
@@ -1253,6 +1266,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     std::vector<std::string> argv = options.self_command;
     argv.insert(argv.end(), {"--role", role, "--domain", std::to_string(options.domain_id),
                              "--depth", std::to_string(options.depth)});
+    if (options.run_inline) argv.emplace_back("--run-inline");
     return argv;
   };
 
@@ -1327,10 +1341,16 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   }
   if (const TransportStep* inproc = find_row(report, "in_process", kib, "10 Hz")) {
     report.findings.push_back(
-        "thread hand-off: in-process 1 KiB p50 " + latency_text(inproc->p50_us) +
-        " is almost only Executor::post_message → executor thread wake-up; between processes the "
-        "framework pays it once more (DDS listener thread → sink executor), raw code handles the "
-        "sample on the listener thread");
+        options.run_inline
+            ? "run_inline: in-process 1 KiB p50 " + latency_text(inproc->p50_us) +
+                  " is the publish path up to the handler, on the publisher's thread (no "
+                  "wake-up); between processes the sink's handler runs on the DDS listener "
+                  "thread, as raw code does"
+            : "thread hand-off: in-process 1 KiB p50 " + latency_text(inproc->p50_us) +
+                  " is almost only Executor::post_message → executor thread wake-up; between "
+                  "processes the framework pays it once more (DDS listener thread → sink "
+                  "executor), raw code handles the sample on the listener thread (--run-inline "
+                  "removes that wake-up in both cases)");
   }
   if (const TransportStep* inproc = find_row(report, "in_process", mib, "10 Hz")) {
     report.findings.push_back("in-process 1 MiB p50 " + latency_text(inproc->p50_us) +
@@ -1348,8 +1368,10 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
         "; send (push + notify_one) p50 " + latency_text(bare.send_call_p50_us) +
         " vs in-process p50 " + latency_text(inproc->p50_us) + ", p99 " +
         latency_text(inproc->p99_us) + ", publish call p50 " +
-        latency_text(inproc->send_call_p50_us) + ": the operating system's wake-up, not the "
-        "framework, sets the in-process latency at this rate");
+        latency_text(inproc->send_call_p50_us) +
+        (options.run_inline ? ": run_inline skips this wake-up"
+                            : ": the operating system's wake-up, not the framework, sets the "
+                              "in-process latency at this rate (--run-inline skips it)"));
   }
   for (const uint32_t bytes : kSizes) {
     const TransportStep* fw = find_row(report, "framework", bytes, "max");
@@ -1359,7 +1381,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
     const double raw_hz = raw->sustainable ? raw->target_hz : 0.0;
     std::string line = "highest sustained rate (ladder step), " + size_label(bytes) +
                        ": framework " + rate_text(fw_hz) + " vs raw " + rate_text(raw_hz);
-    if (fw_hz < raw_hz) {
+    if (fw_hz < raw_hz && !options.run_inline) {
       line += ". Besides the DDS histories both cases have (KEEP_LAST " +
               std::to_string(qos.depth) + "), the framework's sink queues each sample in its "
               "executor (" + std::to_string(qos.depth) + " slots, oldest dropped), served by a "
@@ -1413,10 +1435,10 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
   return report;
 }
 
-int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth,
+int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth, bool run_inline,
                        const std::function<bool()>& cancelled) {
   IgnoreSigpipe ignore_sigpipe;  // a vanished parent must end the loop, not the process
-  const core::Deployment deployment = bench_deployment(domain_id, depth);
+  const core::Deployment deployment = bench_deployment(domain_id, depth, run_inline);
   std::unique_ptr<core::runtime::Process> process;
   std::unique_ptr<RawReader> raw;
   if (kind == SinkKind::kFramework) {

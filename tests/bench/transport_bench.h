@@ -44,6 +44,11 @@ struct TransportBenchOptions {
   /// History and input-queue depth of the measured port on both sides (framework
   /// and raw alike), 1..1000; 4 as the demo's cloud monitor.
   uint32_t depth = 4;
+  /// The framework sinks' input with QoS::run_inline (in one process the
+  /// handler runs on the publisher's thread, across processes on Fast DDS's
+  /// listener thread); the raw DDS sink handles samples on the listener
+  /// thread either way.
+  bool run_inline = false;
   std::string json_file;       ///< "" or where to write the results as JSON
   /// How to run this program's sink roles: the program and the arguments that
   /// precede `--role ...`, e.g. {"/proc/self/exe", "bench", "transport"}.
@@ -100,7 +105,7 @@ TransportBenchReport run_transport_bench(const TransportBenchOptions& options, s
 /// The child roles (`--role sink` / `--role raw-sink`): runs the sink until
 /// "quit" or end of stdin, answering commands on stdout. Returns the exit status.
 enum class SinkKind { kFramework, kRawDds };
-int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth,
+int run_transport_sink(SinkKind kind, uint32_t domain_id, uint32_t depth, bool run_inline,
                        const std::function<bool()>& cancelled);
 
 /// The Markdown table of a report (also part of what run_transport_bench prints).

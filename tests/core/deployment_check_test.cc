@@ -143,7 +143,8 @@ TEST_CASE("recording context: ports carry the remapped topic, type, QoS and hand
       "      - name: sink\n"
       "        type: test/cloud_sink\n"
       "        remap: {cloud: lidar/points}\n"
-      "        qos: {cloud: {reliability: best_effort, depth: 5, when_busy: queue}}\n");
+      "        qos: {cloud: {reliability: best_effort, depth: 5, when_busy: queue, "
+      "run_inline: true}}\n");
   const auto& spec = d.processes[0].components[0];
   RecordingContext context(spec, ClockMode::kSimulated);
   auto component = ComponentRegistry::find("test/cloud_sink")->factory(context);
@@ -158,6 +159,7 @@ TEST_CASE("recording context: ports carry the remapped topic, type, QoS and hand
   CHECK(port.qos.depth == 5u);
   CHECK(port.qos.when_busy == flisp::core::WhenBusy::kQueue);
   CHECK(port.qos.durability == flisp::core::Durability::kVolatile);
+  CHECK(port.qos.run_inline);
   REQUIRE(port.handler);
   port.handler(std::make_shared<const PointCloud>());
   CHECK(static_cast<CloudSink&>(*component).received == 1);
@@ -314,6 +316,19 @@ TEST_CASE("check: remap and qos keys must name ports", "[deployment_check]") {
   CHECK(report.problems[2].to_string() ==
         "check.yaml:11:11: component 'source' (test/cloud_source): qos key 'cluod' is not a "
         "port; ports: cloud (output)");
+}
+
+TEST_CASE("check: run_inline on an output is refused", "[deployment_check]") {
+  const DeploymentCheckReport report =
+      check_deployment(deployment("      - name: source\n"
+                                  "        type: test/cloud_source\n"
+                                  "        qos: {cloud: {run_inline: true}}\n" +
+                                  kSink));
+  INFO(problems_of(report));
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].to_string() ==
+        "check.yaml:8:15: component 'source' (test/cloud_source): qos.cloud.run_inline applies "
+        "to inputs only; 'cloud' is an output");
 }
 
 TEST_CASE("check: an input needs a publisher or an external topic", "[deployment_check]") {

@@ -164,6 +164,20 @@ TEST_CASE("deployment: QoS overrides set only what they name", "[deployment]") {
         "reliability=best_effort durability=volatile depth=8 when_busy=keep_latest");
 }
 
+TEST_CASE("deployment: run_inline is read as a boolean and shown by to_string", "[deployment]") {
+  const Deployment d =
+      parse_deployment(with_component_line("qos: {cloud: {run_inline: true}}"), "demo.yaml");
+  const auto& qos = d.processes[0].components[0].qos.at("cloud");
+  REQUIRE(qos.run_inline.has_value());
+  CHECK(*qos.run_inline);
+  const QoS effective = qos.apply_to(QoS{});
+  CHECK(effective.run_inline);
+  CHECK(flisp::core::to_string(effective) ==
+        "reliability=reliable durability=volatile depth=1 when_busy=keep_latest run_inline");
+  CHECK_THAT(error_of(with_component_line("qos: {cloud: {run_inline: often}}")),
+             Catch::Contains("qos.cloud.run_inline"));
+}
+
 TEST_CASE("deployment: a bad QoS value names the path, the value and the choices", "[deployment]") {
   CHECK(error_of(with_component_line("qos: {cloud: {reliability: fast}}")) ==
         "demo.yaml:8:36: processes[0].components[0].qos.cloud.reliability: 'fast' is not one "
