@@ -9,6 +9,10 @@ flisp_test(sim_deployment_test
   SOURCES sim_deployment_test.cc
   LIBS flisp_test_support LABELS sim integration TIMEOUT 300)
 add_dependencies(sim_deployment_test flisp)
+# It checks `flisp topic hz` against the LiDAR's real-time 10 Hz; beside a full
+# build's heaviest tests on two cores the clouds reached the tool in bunches (11.5 Hz
+# over its 3 s window), as in integration_two_process_demo_test: it runs alone.
+set_tests_properties(sim_deployment_test PROPERTIES RUN_SERIAL TRUE)
 
 flisp_test(sim_every_world_test
   SOURCES every_world_test.cc
