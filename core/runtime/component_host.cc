@@ -40,6 +40,35 @@ ComponentHost::ComponentHost(const ComponentSpec& spec, TopicBus& bus, const Pro
     throw ConfigError(spec.where, "component '" + spec.name + "' (" + spec.type +
                                       ") failed to load: " + error.what());
   }
+  check_config_keys();
+}
+
+void ComponentHost::check_config_keys() const {
+  const auto is_port = [this](const std::string& name) {
+    return std::any_of(ports_.begin(), ports_.end(),
+                       [&](const PortBinding& binding) { return binding.port == name; });
+  };
+  std::string ports;
+  for (const PortBinding& binding : ports_) {
+    ports += (ports.empty() ? "" : ", ") + binding.port + (binding.is_input ? " (input)" : " (output)");
+  }
+  if (ports.empty()) ports = "the component declares no ports";
+  else ports = "ports: " + ports;
+  // A key naming no port would otherwise be ignored: a remap meant for a port of
+  // another version of the component would silently leave its topic unread.
+  for (const auto& [port, topic] : spec_.remap) {
+    if (!is_port(port)) {
+      throw ConfigError(spec_.where, "component '" + spec_.name + "' (" + spec_.type +
+                                         "): remap key '" + port + "' (-> '" + topic +
+                                         "') is not a port; " + ports);
+    }
+  }
+  for (const auto& [port, qos] : spec_.qos) {
+    if (!is_port(port)) {
+      throw ConfigError(qos.where, "component '" + spec_.name + "' (" + spec_.type +
+                                       "): qos key '" + port + "' is not a port; " + ports);
+    }
+  }
 }
 
 ComponentHost::~ComponentHost() {

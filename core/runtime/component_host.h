@@ -80,6 +80,9 @@ class ComponentHost : public ComponentContext {
     std::size_t input_index = 0;               // inputs: executor slot
   };
   void check_new_name(const std::string& name, const char* what);
+  /// After the component declared its ports: every remap and qos key of the
+  /// deployment names one (as `flisp check` requires), else ConfigError.
+  void check_config_keys() const;
   QoS with_override(const std::string& port, QoS qos) const;
 
   ComponentSpec spec_;

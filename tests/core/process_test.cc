@@ -175,3 +175,23 @@ processes:
     CHECK_THAT(what, Catch::Contains("flisp::msg::PoseStamped"));
   }
 }
+
+TEST_CASE("a remap or qos key that names no port stops the process from loading") {
+  // As flisp check: a remap for a port the component does not have (another
+  // version's, a typo) would otherwise leave the intended topic silently unread.
+  for (const std::string line :
+       {"      - {name: source, type: test/pose_source, remap: {odometry: ugv/odometry}}\n",
+        "      - {name: source, type: test/pose_source, qos: {pose: {depth: 2}}}\n"}) {
+    const auto deployment = flisp::core::parse_deployment(
+        "name: keys\ndomain_id: 14\nprocesses:\n  - name: only\n    components:\n" + line,
+        "keys.yaml");
+    try {
+      flisp::core::runtime::Process process(deployment, "only");
+      FAIL("expected a ConfigError for: " << line);
+    } catch (const flisp::core::ConfigError& error) {
+      const std::string what = error.what();
+      CHECK_THAT(what, Catch::Contains("keys.yaml:6:"));
+      CHECK_THAT(what, Catch::Contains("is not a port; ports: poses (output)"));
+    }
+  }
+}
