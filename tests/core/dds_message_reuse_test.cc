@@ -15,6 +15,7 @@
 #include "core/type_info.h"
 #include "flisp/msg/point_cloud.h"
 #include "tests/support/child_process.h"
+#include "tests/support/loopback_transport.h"
 
 namespace flisp::core::runtime {
 namespace {
@@ -23,12 +24,6 @@ using namespace std::chrono_literals;
 using flisp::test::wait_until;
 
 constexpr uint32_t kDomain = 36;
-
-TransportSpec loopback() {
-  TransportSpec transport;
-  transport.interfaces = {"127.0.0.1"};
-  return transport;
-}
 
 msg::PointCloud cloud_of(uint32_t points, const std::string& frame, uint8_t fill,
                          std::size_t field_count) {
@@ -55,8 +50,8 @@ msg::PointCloud cloud_of(uint32_t points, const std::string& frame, uint8_t fill
 }  // namespace
 
 TEST_CASE("a DDS reader's reused messages carry exactly the sample taken into them", "[dds]") {
-  DdsDomain writer_dds(kDomain, loopback(), "reuse/writer", "process=writer");
-  DdsDomain reader_dds(kDomain, loopback(), "reuse/reader", "process=reader");
+  DdsDomain writer_dds(kDomain, flisp::test::loopback_transport(), "reuse/writer", "process=writer");
+  DdsDomain reader_dds(kDomain, flisp::test::loopback_transport(), "reuse/reader", "process=reader");
   const TypeInfo& type = type_info<msg::PointCloud>();
   QoS qos{Reliability::kReliable, Durability::kVolatile, 4, WhenBusy::kQueue};
 

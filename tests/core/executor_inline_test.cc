@@ -5,12 +5,11 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <mutex>
 #include <thread>
 #include <vector>
 
 #include "core/runtime/executor.h"
+#include "tests/support/blocking_gate.h"
 
 using flisp::core::ErasedMessage;
 using flisp::core::QoS;
@@ -28,28 +27,7 @@ QoS inline_queue(uint32_t depth) {
 ErasedMessage number(int n) { return std::make_shared<const int>(n); }
 int value(const ErasedMessage& m) { return *std::static_pointer_cast<const int>(m); }
 
-// Opens once; a thread blocked in wait() goes on.
-struct Latch {
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool open = false;
-  bool entered = false;
-  void wait() {
-    std::unique_lock<std::mutex> lock(mutex);
-    entered = true;
-    cv.notify_all();
-    cv.wait(lock, [this] { return open; });
-  }
-  void wait_entered() {
-    std::unique_lock<std::mutex> lock(mutex);
-    cv.wait(lock, [this] { return entered; });
-  }
-  void release() {
-    std::lock_guard<std::mutex> lock(mutex);
-    open = true;
-    cv.notify_all();
-  }
-};
+using flisp::test::BlockingGate;
 }  // namespace
 
 TEST_CASE("an idle executor runs a run_inline handler on the posting thread") {
@@ -71,7 +49,7 @@ TEST_CASE("an idle executor runs a run_inline handler on the posting thread") {
 
 TEST_CASE("a run_inline message queues behind a busy handler and keeps arrival order") {
   Executor executor("test", [](const std::string&) {});
-  Latch latch;
+  BlockingGate latch;
   std::vector<int> seen;
   std::vector<std::thread::id> threads;
   const auto input = executor.add_input(inline_queue(8), [&](const ErasedMessage& m) {
@@ -147,7 +125,7 @@ TEST_CASE("disable_inline runs run_inline inputs on the executor thread") {
 
 TEST_CASE("stop() waits for a handler running inline on another thread") {
   Executor executor("test", [](const std::string&) {});
-  Latch latch;
+  BlockingGate latch;
   std::atomic<bool> finished{false};
   const auto input = executor.add_input(inline_queue(4), [&](const ErasedMessage&) {
     latch.wait();

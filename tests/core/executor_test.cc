@@ -3,11 +3,10 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
-#include <condition_variable>
-#include <mutex>
 #include <vector>
 
 #include "core/runtime/executor.h"
+#include "tests/support/blocking_gate.h"
 
 using flisp::core::ErasedMessage;
 using flisp::core::QoS;
@@ -15,35 +14,14 @@ using flisp::core::WhenBusy;
 using flisp::core::runtime::Executor;
 
 namespace {
-// A handler that blocks until released, so messages pile up behind it.
-struct Gate {
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool open = false;
-  bool entered = false;
-  void wait() {
-    std::unique_lock<std::mutex> lock(mutex);
-    entered = true;
-    cv.notify_all();
-    cv.wait(lock, [this] { return open; });
-  }
-  void wait_entered() {
-    std::unique_lock<std::mutex> lock(mutex);
-    cv.wait(lock, [this] { return entered; });
-  }
-  void release() {
-    std::lock_guard<std::mutex> lock(mutex);
-    open = true;
-    cv.notify_all();
-  }
-};
+using flisp::test::BlockingGate;
 
 ErasedMessage number(int n) { return std::make_shared<const int>(n); }
 }  // namespace
 
 TEST_CASE("keep-latest input hands the newest message to a busy handler") {
   Executor executor("test", [](const std::string&) {});
-  Gate gate;
+  BlockingGate gate;
   std::vector<int> seen;
   const QoS qos{flisp::core::Reliability::kReliable, flisp::core::Durability::kVolatile, 1,
                 WhenBusy::kKeepLatest};
@@ -65,7 +43,7 @@ TEST_CASE("keep-latest input hands the newest message to a busy handler") {
 
 TEST_CASE("queue input keeps up to depth messages, dropping the oldest") {
   Executor executor("test", [](const std::string&) {});
-  Gate gate;
+  BlockingGate gate;
   std::vector<int> seen;
   const QoS qos{flisp::core::Reliability::kReliable, flisp::core::Durability::kVolatile, 3,
                 WhenBusy::kQueue};
@@ -109,7 +87,7 @@ TEST_CASE("handlers of one executor never run concurrently and keep arrival orde
 
 TEST_CASE("a timer tick is not queued twice while the previous one waits") {
   Executor executor("test", [](const std::string&) {});
-  Gate gate;
+  BlockingGate gate;
   int ticks = 0;
   const QoS qos{};
   const auto input = executor.add_input(qos, [&](const ErasedMessage&) { gate.wait(); });

@@ -14,6 +14,7 @@
 #include "core/type_info.h"
 #include "flisp/msg/geometry.h"
 #include "tests/support/child_process.h"
+#include "tests/support/loopback_transport.h"
 
 namespace flisp::core::runtime {
 namespace {
@@ -23,18 +24,12 @@ using flisp::test::wait_until;
 
 constexpr uint32_t kDomain = 170;
 
-TransportSpec loopback() {
-  TransportSpec transport;
-  transport.interfaces = {"127.0.0.1"};
-  return transport;
-}
-
 const TypeInfo& pose_type() { return type_info<msg::PoseStamped>(); }
 
 // A participant that reads "poses" straight from DDS and counts what it gets.
 struct Listener {
   explicit Listener(const std::string& participant_name)
-      : dds(kDomain, loopback(), participant_name, "process=" + participant_name),
+      : dds(kDomain, flisp::test::loopback_transport(), participant_name, "process=" + participant_name),
         reader(dds.create_reader("poses", pose_type(), QoS{},
                                  [this](const ErasedMessage&) { ++received; })) {}
   DdsDomain dds;
@@ -44,7 +39,7 @@ struct Listener {
 
 TEST_CASE("samples to readers outside the deployment are delivered, not counted for lock-step",
           "[topic_bus]") {
-  DdsDomain dds(kDomain, loopback(), "accounting/writer", "process=writer");
+  DdsDomain dds(kDomain, flisp::test::loopback_transport(), "accounting/writer", "process=writer");
   TopicBus bus(dds);
   TopicPublisher& publisher = bus.add_publisher("poses", pose_type(), QoS{}, "test");
   bus.connect();
@@ -63,7 +58,7 @@ TEST_CASE("samples to readers outside the deployment are delivered, not counted 
   CHECK(bus.samples_sent() == 0);
 
   // Another process of this deployment counts, and acknowledges what it got.
-  DdsDomain peer_dds(kDomain, loopback(), "accounting/reader", "process=reader");
+  DdsDomain peer_dds(kDomain, flisp::test::loopback_transport(), "accounting/reader", "process=reader");
   TopicBus peer_bus(peer_dds);
   std::atomic<int> peer_received{0};
   peer_bus.add_subscriber("poses", pose_type(), QoS{}, "test",
