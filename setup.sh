@@ -16,12 +16,15 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   iproute2 procps
 )
+# Only the test suite needs these: independent tools that read or write what
+# our code reads (tcpdump captures the simulated OS1's UDP packets).
+TEST_PACKAGES=(tcpdump)
 BUILD_DIR=${FLISP_BUILD_DIR:-build}
 JOBS=$(nproc)
 
 install_packages() {
   local missing=()
-  for package in "${PACKAGES[@]}"; do
+  for package in "$@"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
       missing+=("$package")
   done
@@ -41,19 +44,19 @@ build() {
 case "${1:-}" in
   run)
     shift
-    install_packages
+    install_packages "${PACKAGES[@]}"
     build
     exec "$BUILD_DIR/apps/flisp" run config/missions/tunnel.yaml "$@"
     ;;
   test)
-    install_packages
+    install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
     build
     cd "$BUILD_DIR"
     # Every test uses its own DDS domain id, so they run in parallel.
     ctest --output-on-failure -j"$JOBS" --timeout 900
     ;;
   build)
-    install_packages
+    install_packages "${PACKAGES[@]}"
     build
     ;;
   *)
