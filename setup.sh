@@ -14,11 +14,13 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libopencv-dev libprotobuf-dev protobuf-compiler
   catch2 libyaml-cpp-dev libembree-dev libompl-dev
   cyclonedds-dev cyclonedds-tools
+  libbz2-dev liblz4-dev
   iproute2 procps
 )
-# Only the test suite needs these: independent tools that read or write what
-# our code reads (tcpdump captures the simulated OS1's UDP packets).
-TEST_PACKAGES=(tcpdump)
+# Only the test suite needs these: independent tools that write what our code
+# reads (tcpdump captures the simulated OS1's UDP packets; ROS's own rosbag
+# writes the bags our reader is checked against).
+TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs)
 BUILD_DIR=${FLISP_BUILD_DIR:-build}
 JOBS=$(nproc)
 

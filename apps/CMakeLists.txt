@@ -6,5 +6,6 @@ target_compile_options(flisp PRIVATE ${FLISP_WARNINGS})
 target_link_libraries(flisp PRIVATE flisp_runtime flisp_introspection flisp_supervisor flisp_bench)
 # `flisp plan`: PCD frames and the UGV planner with its YAML parameters.
 target_link_libraries(flisp PRIVATE flisp_pcd_io flisp_ugv_planner_config flisp_uav_planner_config)
+target_link_libraries(flisp PRIVATE flisp_rosbag_import)  # `flisp bag`: ROS 1 bags
 target_link_libraries(flisp PRIVATE flisp_uav_sim_frames)
 flisp_link_components(flisp)

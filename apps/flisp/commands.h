@@ -16,6 +16,7 @@ int topic_command(const Args& args);
 int bench_command(const Args& args);
 int component_command(const Args& args);
 int plan_command(const Args& args);
+int bag_command(const Args& args);
 
 /// Exit statuses shared by the subcommands.
 constexpr int kExitOk = 0;

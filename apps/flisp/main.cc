@@ -22,6 +22,7 @@ const Subcommand kSubcommands[] = {
     {"component", flisp::apps::component_command, "list, describe: registered component types"},
     {"bench", flisp::apps::bench_command, "transport, ugv: benchmarks"},
     {"plan", flisp::apps::plan_command, "plan the UGV path on one LiDAR frame (PCD file)"},
+    {"bag", flisp::apps::bag_command, "info, check: ROS 1 bags (the paper's dataset)"},
 };
 
 void print_usage() {
