@@ -14,13 +14,14 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libopencv-dev libprotobuf-dev protobuf-compiler
   catch2 libyaml-cpp-dev libembree-dev libompl-dev
   cyclonedds-dev cyclonedds-tools
-  libbz2-dev liblz4-dev
+  libzstd-dev liblz4-dev libbz2-dev zlib1g-dev
   iproute2 procps
 )
-# Only the test suite needs these: independent tools that write what our code
-# reads (tcpdump captures the simulated OS1's UDP packets; ROS's own rosbag
-# writes the bags our reader is checked against).
-TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs)
+# Only the test suite needs these: independent tools that read what our code
+# writes or write what it reads (tcpdump captures the simulated OS1's UDP
+# packets; ROS's own rosbag writes bags; Node.js runs the npm readers of MCAP
+# pinned in tests/node/package-lock.json).
+TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs nodejs)
 BUILD_DIR=${FLISP_BUILD_DIR:-build}
 JOBS=$(nproc)
 
@@ -38,6 +39,11 @@ install_packages() {
   fi
 }
 
+# Debian's nodejs comes without npm (a separate package); NodeSource's includes it.
+install_npm() {
+  command -v npm >/dev/null || install_packages npm
+}
+
 build() {
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo
   cmake --build "$BUILD_DIR" -j"$JOBS"
@@ -52,6 +58,8 @@ case "${1:-}" in
     ;;
   test)
     install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
+    install_npm
+    npm ci --prefix tests/node --no-audit --no-fund --loglevel=error
     build
     cd "$BUILD_DIR"
     # Every test uses its own DDS domain id, so they run in parallel.

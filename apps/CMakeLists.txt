@@ -9,3 +9,4 @@ target_link_libraries(flisp PRIVATE flisp_pcd_io flisp_ugv_planner_config flisp_
 target_link_libraries(flisp PRIVATE flisp_rosbag_import)  # `flisp bag`: ROS 1 bags
 target_link_libraries(flisp PRIVATE flisp_uav_sim_frames)
 flisp_link_components(flisp)
+target_link_libraries(flisp PRIVATE flisp_recording)  # `flisp record`, `flisp info`: MCAP recordings

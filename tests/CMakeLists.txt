@@ -28,6 +28,7 @@ add_subdirectory(mission)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
 add_subdirectory(ouster_os1)
+add_subdirectory(recording)
 
 # The simulator's tests, one folder per simulator library (tests/sim_*).
 file(GLOB sim_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*)

@@ -1,11 +1,14 @@
 // flisp bag info FILE.bag | flisp bag check FILE.bag [--topic BAG_TOPIC[=OUR_TOPIC]]...
-// ROS 1 bags (components/rosbag, docs/rosbag.md): what a bag holds, and
-// whether every selected message converts as an import would convert it.
+//                         | flisp bag import FILE.bag -o FILE.mcap [--topic ...] [--compression C]
+// ROS 1 bags (components/rosbag, docs/rosbag.md): what a bag holds, whether
+// every selected message converts, and the conversion into an MCAP recording.
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "apps/flisp/commands.h"
+#include "components/recording/mcap_writer.h"
+#include "components/recording/recorded_channel.h"
 #include "components/rosbag/bag_error.h"
 #include "components/rosbag/bag_source.h"
 #include "components/rosbag/bag_summary.h"
@@ -17,6 +20,8 @@ namespace {
 const char* kUsage =
     "usage: flisp bag info FILE.bag\n"
     "       flisp bag check FILE.bag [--topic BAG_TOPIC[=OUR_TOPIC]]...\n"
+    "       flisp bag import FILE.bag -o FILE.mcap [--topic BAG_TOPIC[=OUR_TOPIC]]...\n"
+    "                        [--compression zstd|lz4|none]\n"
     "ROS 1 bags (format 2.0; chunks uncompressed, bz2 or lz4).\n"
     "\n"
     "  info   topics with their ROS types, message counts and rates, the time span,\n"
@@ -25,6 +30,10 @@ const char* kUsage =
     "  check  reads every selected message and converts it as an import does\n"
     "         (sensor_msgs/PointCloud2 -> flisp::msg::PointCloud, sensor_msgs/Imu ->\n"
     "         flisp::msg::Imu, as CDR); prints counts per topic, or the first error\n"
+    "  import converts the selected topics as check does and writes them into an\n"
+    "         MCAP recording as `flisp record` would have recorded them (log time =\n"
+    "         the bag's record time, publish time = the message's header stamp), for\n"
+    "         `flisp replay` and the replay component; default compression zstd\n"
     "\n"
     "  --topic BAG_TOPIC=OUR_TOPIC  take BAG_TOPIC under our name OUR_TOPIC, e.g.\n"
     "         --topic /os1_cloud_node/points=ugv/lidar/points; BAG_TOPIC alone keeps its\n"
@@ -56,6 +65,33 @@ int check(const std::string& path, const rosbag::BagTopicSelection& selection) {
   return kExitOk;
 }
 
+int import_bag(const std::string& path, const rosbag::BagTopicSelection& selection,
+               const std::string& output, recording::mcap::Compression compression) {
+  const auto source = rosbag::open_bag_source(path, selection);
+  recording::mcap::McapWriterOptions options;
+  options.compression = compression;
+  recording::mcap::McapWriter writer(output, options);
+  std::vector<uint16_t> channels;
+  for (const recording::RecordedTopic& topic : source->topics()) {
+    channels.push_back(recording::add_recorded_channel(writer, topic));
+  }
+  writer.add_metadata("flisp.recording", {{"source", path}, {"source_format", "ROS bag 2.0"}});
+  std::vector<uint32_t> sequences(channels.size(), 0);
+  recording::RecordedMessage message;
+  uint64_t messages = 0;
+  while (source->next(message)) {
+    writer.write_message(channels[message.topic_index], sequences[message.topic_index]++,
+                         static_cast<uint64_t>(message.log_time_ns),
+                         static_cast<uint64_t>(message.publish_time_ns), message.data.data(),
+                         message.data.size());
+    ++messages;
+  }
+  writer.close();
+  std::cout << path << " -> " << output << ": " << messages << " messages on " << channels.size()
+            << " topics, " << static_cast<double>(writer.file_bytes()) / 1e6 << " MB\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int bag_command(const Args& args) {
@@ -64,11 +100,26 @@ int bag_command(const Args& args) {
     return args.empty() ? kExitUsage : kExitOk;
   }
   const std::string& action = args[0];
-  if (action != "info" && action != "check") return usage_error("unknown action '" + action + "'");
+  if (action != "info" && action != "check" && action != "import") {
+    return usage_error("unknown action '" + action + "'");
+  }
   std::string path;
+  std::string output;
+  auto compression = recording::mcap::Compression::kZstd;
   rosbag::BagTopicSelection selection;
   for (std::size_t i = 1; i < args.size(); ++i) {
-    if (args[i] == "--topic" && action == "check") {
+    const bool has_value = i + 1 < args.size();
+    if (action == "import" && (args[i] == "-o" || args[i] == "--output")) {
+      if (!has_value) return usage_error(args[i] + " needs FILE.mcap");
+      output = args[++i];
+    } else if (action == "import" && args[i] == "--compression") {
+      if (!has_value) return usage_error("--compression needs zstd, lz4 or none");
+      try {
+        compression = recording::mcap::parse_compression_option(args[++i]);
+      } catch (const std::invalid_argument& error) {
+        return usage_error(error.what());
+      }
+    } else if (args[i] == "--topic" && action != "info") {
       if (i + 1 == args.size()) return usage_error("--topic needs BAG_TOPIC[=OUR_TOPIC]");
       try {
         selection.topics.push_back(rosbag::parse_bag_topic_mapping(args[++i]));
@@ -82,13 +133,17 @@ int bag_command(const Args& args) {
     }
   }
   if (path.empty()) return usage_error("which bag? (FILE.bag)");
+  if (action == "import" && output.empty()) return usage_error("import needs -o FILE.mcap");
   try {
     if (action == "check") return check(path, selection);
+    if (action == "import") return import_bag(path, selection, output, compression);
     rosbag::print_bag_summary(std::cout, rosbag::summarize_bag(path));
     return kExitOk;
   } catch (const rosbag::BagError& error) {
     std::cerr << "flisp bag " << action << ": " << error.what() << "\n";
   } catch (const std::invalid_argument& error) {
+    std::cerr << "flisp bag " << action << ": " << error.what() << "\n";
+  } catch (const std::runtime_error& error) {  // the MCAP file cannot be written
     std::cerr << "flisp bag " << action << ": " << error.what() << "\n";
   }
   return kExitFailure;

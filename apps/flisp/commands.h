@@ -17,6 +17,8 @@ int bench_command(const Args& args);
 int component_command(const Args& args);
 int plan_command(const Args& args);
 int bag_command(const Args& args);
+int record_command(const Args& args);
+int info_command(const Args& args);
 
 /// Exit statuses shared by the subcommands.
 constexpr int kExitOk = 0;

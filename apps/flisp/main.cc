@@ -22,7 +22,9 @@ const Subcommand kSubcommands[] = {
     {"component", flisp::apps::component_command, "list, describe: registered component types"},
     {"bench", flisp::apps::bench_command, "transport, ugv: benchmarks"},
     {"plan", flisp::apps::plan_command, "plan the UGV path on one LiDAR frame (PCD file)"},
-    {"bag", flisp::apps::bag_command, "info, check: ROS 1 bags (the paper's dataset)"},
+    {"bag", flisp::apps::bag_command, "info, check, import: ROS 1 bags (the paper's dataset)"},
+    {"record", flisp::apps::record_command, "record live topics into MCAP; --recover a killed recording"},
+    {"info", flisp::apps::info_command, "topics, counts, duration of a recording (MCAP, ROS 1 bag)"},
 };
 
 void print_usage() {

@@ -20,3 +20,7 @@ foreach(test_source ${rosbag_tests})
   set_tests_properties(rosbag_${test_name} PROPERTIES FIXTURES_REQUIRED rosbag_bags)
 endforeach()
 add_dependencies(rosbag_bag_command_test flisp)
+# The import writes MCAP, checked by the MCAP project's reader as in tests/recording.
+target_sources(rosbag_bag_import_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/recording/independent_check.cc)
+target_link_libraries(rosbag_bag_import_test PRIVATE flisp_recording)
+add_dependencies(rosbag_bag_import_test flisp mcap_dump)
