@@ -211,8 +211,8 @@ std::string status_line(const Recorder& recorder, double elapsed_s) {
 }
 
 // Discovery through the TopicInspector; the recorder's readers on a
-// participant of their own, so that no topic it reads typed itself (its health
-// reader) is shared with a serialized reader.
+// participant of their own, named flisp-record, so that `flisp topic info`
+// shows the recorder among a topic's readers.
 class Session {
  public:
   Session(const RecordOptions& options, core::runtime::TopicInspector& inspector, Recorder& recorder)

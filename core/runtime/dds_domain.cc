@@ -62,7 +62,13 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
   };
   std::mutex topics_mutex;
   std::map<std::string, TopicEntry> topics;
-  std::map<std::string, dds::TypeSupport> types;
+  // A type name is registered once per participant, either as its generated
+  // type support or as serialized bytes (tools); the flag says which.
+  struct TypeEntry {
+    dds::TypeSupport support;
+    bool serialized;
+  };
+  std::map<std::string, TypeEntry> types;
 
   // Our participant's group: its name up to and including the last '/'
   // ("<deployment>/" for a process); empty when the name has no '/'.
@@ -84,15 +90,24 @@ struct DdsDomain::Impl : public dds::DomainParticipantListener {
     return name.size() > peer_group.size() && name.compare(0, peer_group.size(), peer_group) == 0;
   }
 
-  dds::Topic* acquire_topic(const std::string& name, const std::string& type_name,
+  dds::Topic* acquire_topic(const std::string& name, const std::string& type_name, bool serialized,
                             const std::function<dds::TopicDataType*()>& make_type) {
     std::lock_guard<std::mutex> lock(topics_mutex);
-    if (types.count(type_name) == 0) {
+    const auto registered = types.find(type_name);
+    if (registered == types.end()) {
       dds::TypeSupport support(make_type());
       if (support.register_type(participant) != ReturnCode_t::RETCODE_OK) {
         throw std::runtime_error("cannot register DDS type '" + type_name + "'");
       }
-      types.emplace(type_name, support);
+      types.emplace(type_name, TypeEntry{support, serialized});
+    } else if (registered->second.serialized != serialized) {
+      // The registered support would hand a serialized reader typed samples
+      // (or the reverse): refuse rather than corrupt memory.
+      throw std::logic_error("DDS type '" + type_name + "' is already used " +
+                             (serialized ? "typed" : "as serialized bytes") +
+                             " by this participant; reading it " +
+                             (serialized ? "as serialized bytes" : "typed") +
+                             " needs a participant of its own (topic '" + name + "')");
     }
     TopicEntry& entry = topics[name];
     if (entry.topic == nullptr) {
@@ -408,7 +423,7 @@ DdsDomain::~DdsDomain() {
 
 std::unique_ptr<DdsWriter> DdsDomain::create_writer(const std::string& topic, const TypeInfo& type,
                                                     const QoS& qos) {
-  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
+  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, false, type.make_type_support);
   const std::string idl(type.idl_text);
   return std::make_unique<Writer>(*impl_, topic, dds_topic, qos,
                                   std::vector<uint8_t>(idl.begin(), idl.end()));
@@ -427,7 +442,7 @@ std::unique_ptr<DdsReader> DdsDomain::create_reader(
 std::unique_ptr<DdsReader> DdsDomain::create_reader(
     const std::string& topic, const TypeInfo& type, const QoS& qos,
     std::function<void(const ErasedMessage&, const SampleSource&)> on_message) {
-  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, type.make_type_support);
+  dds::Topic* dds_topic = impl_->acquire_topic(topic, type.dds_type_name, false, type.make_type_support);
   // A few idle messages cover a handler that keeps the latest sample and a
   // short queue; beyond that, released messages are freed.
   constexpr std::size_t kIdleMessages = 4;
@@ -452,7 +467,7 @@ std::unique_ptr<DdsWriter> DdsDomain::create_serialized_writer(const std::string
                                                                const std::string& idl_text,
                                                                const QoS& qos) {
   dds::Topic* dds_topic = impl_->acquire_topic(
-      topic, dds_type_name, [&] { return new SerializedTopicDataType(dds_type_name); });
+      topic, dds_type_name, true, [&] { return new SerializedTopicDataType(dds_type_name); });
   return std::make_unique<Writer>(*impl_, topic, dds_topic, qos,
                                   std::vector<uint8_t>(idl_text.begin(), idl_text.end()));
 }
@@ -461,7 +476,7 @@ std::unique_ptr<DdsReader> DdsDomain::create_serialized_reader(
     const std::string& topic, const std::string& dds_type_name, const QoS& qos,
     std::function<void(SerializedSample&&)> on_sample) {
   dds::Topic* dds_topic = impl_->acquire_topic(
-      topic, dds_type_name, [&] { return new SerializedTopicDataType(dds_type_name); });
+      topic, dds_type_name, true, [&] { return new SerializedTopicDataType(dds_type_name); });
   return std::make_unique<Reader>(
       *impl_, topic, dds_topic, qos, [] { return static_cast<void*>(new SerializedSample()); },
       [](void* data) { delete static_cast<SerializedSample*>(data); },

@@ -12,8 +12,12 @@
 
 namespace flisp::core::runtime {
 
+// Two participants: `dds` discovers and reads any topic as serialized bytes;
+// `health_dds` reads flisp/health typed. One participant cannot carry a type
+// both ways (DdsDomain refuses it), and `flisp topic echo flisp/health` must work.
 struct TopicInspector::Impl {
   std::unique_ptr<DdsDomain> dds;
+  std::unique_ptr<DdsDomain> health_dds;
   std::unique_ptr<DdsReader> health_reader;
   mutable std::mutex health_mutex;
   std::map<std::string, msg::ComponentHealth> latest_health;  // by process/component
@@ -21,11 +25,11 @@ struct TopicInspector::Impl {
 
 TopicInspector::TopicInspector(uint32_t domain_id, const TransportSpec& transport)
     : impl_(std::make_unique<Impl>()) {
-  impl_->dds = std::make_unique<DdsDomain>(domain_id, transport, "flisp-topic-tool",
-                                           "host=;process=flisp-topic-tool;pid=" +
-                                               std::to_string(getpid()));
+  const std::string info = "host=;process=flisp-topic-tool;pid=" + std::to_string(getpid());
+  impl_->dds = std::make_unique<DdsDomain>(domain_id, transport, "flisp-topic-tool", info);
+  impl_->health_dds = std::make_unique<DdsDomain>(domain_id, transport, "flisp-topic-tool", info);
   const QoS health_qos{Reliability::kReliable, Durability::kTransientLocal, 64, WhenBusy::kQueue};
-  impl_->health_reader = impl_->dds->create_reader(
+  impl_->health_reader = impl_->health_dds->create_reader(
       kHealthTopic, type_info<msg::ComponentHealth>(), health_qos,
       [impl = impl_.get()](const ErasedMessage& message) {
         const auto& health = *std::static_pointer_cast<const msg::ComponentHealth>(message);
@@ -41,10 +45,12 @@ void TopicInspector::discover(std::chrono::milliseconds settle) {
 }
 
 std::vector<TopicSummary> TopicInspector::topics() const {
-  const std::string own = impl_->dds->participant_guid().substr(0, 35);  // GUID prefix
+  // This tool's own endpoints (GUID prefixes of its participants) are left out.
+  const std::string own = impl_->dds->participant_guid().substr(0, 35);
+  const std::string own_health = impl_->health_dds->participant_guid().substr(0, 35);
   std::map<std::string, TopicSummary> by_name;
   for (const DiscoveredEndpoint& endpoint : impl_->dds->discovered_endpoints()) {
-    if (endpoint.guid.rfind(own, 0) == 0) continue;  // this tool's own endpoints
+    if (endpoint.guid.rfind(own, 0) == 0 || endpoint.guid.rfind(own_health, 0) == 0) continue;
     TopicSummary& summary = by_name[endpoint.topic];
     summary.name = endpoint.topic;
     if (std::find(summary.dds_type_names.begin(), summary.dds_type_names.end(),
