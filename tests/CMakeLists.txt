@@ -29,6 +29,7 @@ add_subdirectory(apps)
 add_subdirectory(fuzz)
 add_subdirectory(ouster_os1)
 add_subdirectory(recording)
+add_subdirectory(recording/replay)
 
 # The simulator's tests, one folder per simulator library (tests/sim_*).
 file(GLOB sim_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*)

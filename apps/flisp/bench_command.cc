@@ -7,6 +7,7 @@
 #include "apps/flisp/commands.h"
 #include "apps/flisp/mission_bench.h"
 #include "apps/flisp/number_option.h"
+#include "apps/flisp/record_bench.h"
 #include "apps/flisp/sim_bench.h"
 #include "apps/flisp/signals.h"
 #include "apps/flisp/uav_bench.h"
@@ -24,6 +25,7 @@ const char* kUsage =
     "       flisp bench sim [--frames N] [--world FILE]\n"
     "       flisp bench uav [--frames N]\n"
     "       flisp bench mission [--world FILE] [--duration S] [--domain N] [--quick]\n"
+    "       flisp bench record [--seconds N] [--domain N]\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -51,7 +53,10 @@ const char* kUsage =
     "  uav         the FLISP UAV planner on one thread over simulated OS1-64 sweeps of six\n"
     "              worlds (straight, people, turns, the sluice gate both ways) with the UGV\n"
     "              planner's path: cycle median, p99, max, per stage and per scenario;\n"
-    "              PASS/MISS for a median <= 0.1 ms. `flisp bench uav --help` for its options.\n";
+    "              PASS/MISS for a median <= 0.1 ms. `flisp bench uav --help` for its options.\n"
+    "  record      `flisp record --compression lz4` on OS1-64 clouds at 10 Hz and IMU at\n"
+    "              100 Hz: messages lost, recorder CPU (PASS/MISS for 0 lost and < 20 % of a\n"
+    "              core), then replay throughput in MB/s. `flisp bench record --help`.\n";
 
 int ugv_bench(const Args& args) {
   bench::UgvBenchOptions options;
@@ -93,8 +98,9 @@ int bench_command(const Args& args) {
   if (args[0] == "sim") return sim_bench(args);
   if (args[0] == "uav") return uav_bench(args);
   if (args[0] == "mission") return mission_bench(args);
+  if (args[0] == "record") return record_bench(args);
   if (args[0] != "transport") {
-    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav, mission\n\n"
+    std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav, mission, record\n\n"
               << kUsage;
     return kExitUsage;
   }

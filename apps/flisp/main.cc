@@ -25,6 +25,7 @@ const Subcommand kSubcommands[] = {
     {"bag", flisp::apps::bag_command, "info, check, import: ROS 1 bags (the paper's dataset)"},
     {"record", flisp::apps::record_command, "record live topics into MCAP; --recover a killed recording"},
     {"info", flisp::apps::info_command, "topics, counts, duration of a recording (MCAP, ROS 1 bag)"},
+    {"replay", flisp::apps::replay_command, "publish a recording's topics at their recorded timing"},
 };
 
 void print_usage() {

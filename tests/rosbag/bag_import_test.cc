@@ -1,4 +1,4 @@
-// `flisp bag import` and `flisp info` on python3-rosbag's bags: the MCAP file
+// `flisp bag import`, `flisp info` and replay.yaml on python3-rosbag's bags: the MCAP file
 // an import writes holds exactly the messages the bag source gives (topics,
 // types, IDL, times, CDR bytes), and the MCAP project's own reader
 // (@mcap/core, CRCs on) agrees with ours on every message.
@@ -94,6 +94,20 @@ TEST_CASE("flisp info reads bags as well as MCAP files", "[rosbag][apps]") {
   CHECK_THAT(run.output, Contains("/os1_cloud_node/imu") && Contains("sensor_msgs/Imu"));
   CHECK_THAT(run.output, Contains("imports as flisp::msg::Imu"));
   CHECK_THAT(run.output, Contains("does not import"));  // the std_msgs/String topic
+}
+
+// config/deployments/replay.yaml as its comment tells to run it on the paper's
+// dataset: the bag's cloud and IMU renamed to the planner's inputs, in
+// lock-step, the process ending after the last message. DDS domain 229.
+TEST_CASE("replay.yaml feeds a bag's cloud and IMU to the planner", "[rosbag][apps]") {
+  const Run run = flisp({"run", flisp::test::source_path("config/deployments/replay.yaml"), "--recording",
+                         test::bag_path("ouster_lz4"), "--cloud_topic", "os1_cloud_node/points", "--imu_topic",
+                         "os1_cloud_node/imu", "--pace", "fast", "--domain", "229"});
+  INFO(run.output);
+  CHECK(run.status == 0);
+  CHECK_THAT(run.output, Contains("replayed '" + test::bag_path("ouster_lz4") + "': 25 messages"));
+  // The planner saw them: the test bag's clouds are no tunnel, so it refuses to plan, saying why.
+  CHECK_THAT(run.output, Contains("[ugv/ugv_planner] planner"));
 }
 
 TEST_CASE("flisp bag import: usage and write errors", "[rosbag][apps]") {

@@ -80,9 +80,15 @@ TEST_CASE("the simulator deployment runs and its LiDAR data flows") {
 }
 
 TEST_CASE("every shipped deployment and mission passes flisp check") {
-  for (const char* relative :
-       {"config/deployments/demo.yaml", "config/deployments/sim.yaml", "config/missions/tunnel.yaml"}) {
-    const std::string file = flisp::test::source_path(relative);
+  std::vector<std::string> files;
+  for (const char* folder : {"config/deployments", "config/missions"}) {
+    for (const auto& entry : std::filesystem::directory_iterator(flisp::test::source_path(folder))) {
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+    }
+  }
+  CHECK(files.size() >= 6);
+  for (const std::string& file : files) {
+    const std::string& relative = file;
     std::vector<std::string> argv{flisp::test::flisp_program(), "check", file};
     if (read_file(file).find("${world}") != std::string::npos) {
       argv.insert(argv.end(), {"--world", world_option()});
