@@ -1,12 +1,22 @@
+# Every fuzz target (a file defining LLVMFuzzerTestOneInput and fuzz_target(),
+# fuzz_target.h) is built with the one standalone driver, fuzz_driver.cc, that
+# ctest runs; with FLISP_FUZZ=ON and clang, the instrumented libFuzzer builds
+# link the target file alone (libFuzzer's main never calls fuzz_target()).
+#   flisp_fuzz_driver(NAME TARGET_SOURCE [LIBS lib...])
+function(flisp_fuzz_driver name target_source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LIBS")
+  add_executable(${name} ${target_source} fuzz_driver.cc fuzz_mutate.cc)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${FLISP_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS})
+endfunction()
+
 # Fuzzing the PCD path (components/pcd_io, then the UGV planner): pcd_fuzz.cc is
 # a libFuzzer target, built two ways (docs/build.md, "Fuzzing"):
-#  - always, with the standalone driver fuzz_driver.cc: ctest fuzz_pcd_short runs
-#    the seed corpus (corpus/pcd/) and deterministic mutations for ~25 s;
+#  - always, with the standalone driver: ctest fuzz_pcd_short runs the seed
+#    corpus (corpus/pcd/) and deterministic mutations for ~25 s;
 #  - with FLISP_FUZZ=ON and clang: pcd_fuzzer, instrumented (libFuzzer, ASan, UBSan).
-add_executable(pcd_fuzz_driver pcd_fuzz.cc fuzz_driver.cc fuzz_mutate.cc)
-target_include_directories(pcd_fuzz_driver PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(pcd_fuzz_driver PRIVATE ${FLISP_WARNINGS})
-target_link_libraries(pcd_fuzz_driver PRIVATE flisp_pcd_io flisp_ugv_planner)
+flisp_fuzz_driver(pcd_fuzz_driver pcd_fuzz.cc LIBS flisp_pcd_io flisp_ugv_planner)
 add_test(NAME fuzz_pcd_short
   COMMAND pcd_fuzz_driver --seconds 25 --mutations 1000000 --seed 1
     --save-crash ${CMAKE_CURRENT_BINARY_DIR}/pcd_fuzz_crash.pcd ${CMAKE_CURRENT_SOURCE_DIR}/corpus/pcd)

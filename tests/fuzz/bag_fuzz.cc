@@ -2,7 +2,7 @@
 // BagReader -> every message's ROS bytes, then open_bag_source -> every
 // PointCloud2 / Imu as CDR. libFuzzer's entry point; built with clang and
 // -fsanitize=fuzzer,address (FLISP_FUZZ=ON: bag_fuzzer) or with
-// bag_fuzz_driver.cc's standalone main (ctest fuzz_bag_short). docs/rosbag.md.
+// fuzz_driver.cc's standalone main (ctest fuzz_bag_short). docs/rosbag.md.
 //
 // Acceptable outcomes: a BagError, or std::invalid_argument from the topic
 // selection (no importable topic). Everything else aborts, so the fuzzer
@@ -12,15 +12,36 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "tests/fuzz/bag_fuzz.h"
+#include "tests/fuzz/fuzz_target.h"
 
 #include "components/rosbag/bag_error.h"
 #include "components/rosbag/bag_reader.h"
 #include "components/rosbag/bag_source.h"
 
-namespace flisp::fuzz {
-BagFuzzOutcome last_bag_fuzz_outcome = BagFuzzOutcome::rejected;
-}  // namespace flisp::fuzz
+namespace {
+
+// How far the last input got, for the standalone driver's statistics.
+enum Outcome : int {
+  kRejected,  ///< a BagError while opening (header, index, chunk records)
+  kOpened,    ///< opened; a message or chunk failed (BagError) or nothing to import
+  kImported   ///< every message read and every PointCloud2/Imu converted to CDR
+};
+int g_outcome = kRejected;
+
+}  // namespace
+
+// A binary format: the driver also edits u32 lengths and counts, what a bag
+// reader trusts most.
+const flisp::fuzz::FuzzTarget& flisp::fuzz::fuzz_target() {
+  static const FuzzTarget target{
+      "bag_fuzz_driver",
+      "bag_fuzz_crash.bag",
+      {"rejected on opening", "opened with a bad message or nothing to import", "imported"},
+      &g_outcome,
+      nullptr,
+      true};
+  return target;
+}
 
 namespace {
 
@@ -50,12 +71,10 @@ void read_raw(flisp::rosbag::BagReader& bag) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using flisp::fuzz::BagFuzzOutcome;
-  using flisp::fuzz::last_bag_fuzz_outcome;
-  last_bag_fuzz_outcome = BagFuzzOutcome::rejected;
+  g_outcome = kRejected;
   try {
     flisp::rosbag::BagReader bag = open(data, size);
-    last_bag_fuzz_outcome = BagFuzzOutcome::opened;
+    g_outcome = kOpened;
     read_raw(bag);
     const auto source = flisp::rosbag::open_bag_source(open(data, size), {});
     flisp::recording::RecordedMessage message;
@@ -63,7 +82,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (message.data.size() < 4 || message.data[0] != 0) fail("CDR without its encapsulation header");
       if (message.topic_index >= source->topics().size()) fail("message of no topic");
     }
-    last_bag_fuzz_outcome = BagFuzzOutcome::imported;
+    g_outcome = kImported;
   } catch (const flisp::rosbag::BagError&) {
   } catch (const std::invalid_argument&) {
   }

@@ -1,15 +1,12 @@
 # Fuzzing the ROS bag reader and import (components/rosbag; docs/rosbag.md,
 # "Fuzzing"), included from tests/fuzz/CMakeLists.txt. bag_fuzz.cc is a
 # libFuzzer target built two ways:
-#  - always, with the standalone driver bag_fuzz_driver.cc: ctest fuzz_bag_short
+#  - always, with the standalone driver (fuzz_driver.cc): ctest fuzz_bag_short
 #    runs the seed corpus and deterministic mutations for ~20 s. The corpus is
 #    written at test time by python3-rosbag (tests/rosbag/make_test_bags.py
 #    --corpus, the fixture fuzz_bag_corpus): small bags, none / bz2 / lz4;
 #  - with FLISP_FUZZ=ON and clang: bag_fuzzer, instrumented (libFuzzer, ASan, UBSan).
-add_executable(bag_fuzz_driver bag_fuzz.cc bag_fuzz_driver.cc fuzz_mutate.cc)
-target_include_directories(bag_fuzz_driver PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(bag_fuzz_driver PRIVATE ${FLISP_WARNINGS})
-target_link_libraries(bag_fuzz_driver PRIVATE flisp_rosbag_import)
+flisp_fuzz_driver(bag_fuzz_driver bag_fuzz.cc LIBS flisp_rosbag_import)
 
 set(bag_fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus/bag)
 add_test(NAME fuzz_bag_corpus

@@ -1,18 +1,20 @@
-// A standalone main for the PCD fuzz target (pcd_fuzz.cc) without libFuzzer:
-// runs every file of the seed corpus, then deterministic mutations of them
-// (fuzz_mutate.h) until --mutations or --seconds runs out. An input that
-// crashes, hangs past --timeout or throws is written to --save-crash and the
-// driver fails. ctest runs it as fuzz_pcd_short (tests/fuzz/CMakeLists.txt).
+// The standalone main of every fuzz target (fuzz_target.h) without libFuzzer:
+// runs the target's seeds made in code and every file of the corpus, then
+// deterministic mutations of them (fuzz_mutate.h) until --mutations or
+// --seconds runs out. An input that crashes, hangs past --timeout or throws is
+// written to --save-crash and the driver fails. ctest runs it as
+// fuzz_pcd_short, fuzz_ouster_packets_short, fuzz_ouster_pcap_short,
+// fuzz_bag_short and fuzz_mcap_short (tests/fuzz/CMakeLists.txt, *.cmake).
 //
-//   pcd_fuzz_driver [--seconds S] [--mutations N] [--seed N] [--timeout S]
-//                   [--save-crash FILE] CORPUS_DIR_OR_FILE...
+//   *_fuzz_driver [--seconds S] [--mutations N] [--seed N] [--timeout S]
+//                 [--save-crash FILE] [CORPUS_DIR_OR_FILE...]
+// (the corpus is optional for a target with seeds made in code: the Ouster ones)
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -21,27 +23,32 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/fuzz/fuzz_mutate.h"
-#include "tests/fuzz/pcd_fuzz.h"
+#include "tests/fuzz/fuzz_target.h"
 
 namespace {
 
+using flisp::fuzz::FuzzTarget;
+
 struct Options {
-  double seconds = 25.0;
+  double seconds = 20.0;
   std::uint64_t mutations = 1'000'000;
   std::uint64_t seed = 1;
   unsigned timeout_s = 10;
-  std::string crash_file = "pcd_fuzz_crash.pcd";
+  std::string crash_file;
   std::vector<std::string> corpus;
 };
 
-// What the signal handler writes out: the input being run.
+// What the signal handler writes out: the input being run, and where.
+const char* g_name = "fuzz_driver";
 const char* volatile g_input = nullptr;
 volatile std::size_t g_input_size = 0;
 char g_crash_path[4096];
 
+// Async-signal-safe: open/write/close only.
 void save_input_async(const char* why) {
   const int fd = ::open(g_crash_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) {
@@ -50,7 +57,7 @@ void save_input_async(const char* why) {
     }
     ::close(fd);
   }
-  const char* parts[] = {"pcd_fuzz_driver: ", why, "; the input is in ", g_crash_path, "\n"};
+  const char* parts[] = {g_name, ": ", why, "; the input is in ", g_crash_path, "\n"};
   for (const char* part : parts) {
     [[maybe_unused]] const ssize_t ignored = ::write(STDERR_FILENO, part, std::strlen(part));
   }
@@ -63,7 +70,8 @@ void on_fatal_signal(int signal_number) {
   ::raise(signal_number == SIGALRM ? SIGABRT : signal_number);
 }
 
-bool parse_args(int argc, char** argv, Options& options) {
+bool parse_args(int argc, char** argv, const FuzzTarget& target, Options& options) {
+  options.crash_file = target.crash_file;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const bool has_value = i + 1 < argc;
@@ -83,7 +91,8 @@ bool parse_args(int argc, char** argv, Options& options) {
       return false;
     }
   }
-  return !options.corpus.empty() && options.crash_file.size() < sizeof g_crash_path;
+  return (target.seeds != nullptr || !options.corpus.empty()) &&
+         options.crash_file.size() < sizeof g_crash_path;
 }
 
 std::vector<std::string> read_corpus(const std::vector<std::string>& paths) {
@@ -110,12 +119,12 @@ std::vector<std::string> read_corpus(const std::vector<std::string>& paths) {
 
 struct Stats {
   std::uint64_t runs = 0;
-  std::uint64_t outcomes[3] = {0, 0, 0};
+  std::vector<std::uint64_t> outcomes;  // per FuzzTarget::outcomes
   double slowest_ms = 0.0;
 };
 
 // Runs one input; false when it threw (the input is saved).
-bool run_one(const std::string& input, unsigned timeout_s, Stats& stats) {
+bool run_one(const FuzzTarget& target, const std::string& input, unsigned timeout_s, Stats& stats) {
   g_input = input.data();
   g_input_size = input.size();
   const auto start = std::chrono::steady_clock::now();
@@ -125,33 +134,51 @@ bool run_one(const std::string& input, unsigned timeout_s, Stats& stats) {
   } catch (const std::exception& error) {
     ::alarm(0);
     save_input_async("an input threw");
-    std::cerr << "pcd_fuzz_driver: the exception: " << error.what() << "\n";
+    std::cerr << g_name << ": the exception: " << error.what() << "\n";
     return false;
   }
   ::alarm(0);
   const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
   stats.slowest_ms = std::max(stats.slowest_ms, took.count());
   ++stats.runs;
-  ++stats.outcomes[static_cast<int>(flisp::fuzz::last_pcd_fuzz_outcome)];
+  if (target.last_outcome != nullptr && *target.last_outcome >= 0 &&
+      static_cast<std::size_t>(*target.last_outcome) < stats.outcomes.size()) {
+    ++stats.outcomes[static_cast<std::size_t>(*target.last_outcome)];
+  }
   return true;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  const FuzzTarget& target = flisp::fuzz::fuzz_target();
+  g_name = target.name;
   Options options;
-  if (!parse_args(argc, argv, options)) {
-    std::cerr << "usage: pcd_fuzz_driver [--seconds S] [--mutations N] [--seed N] [--timeout S]\n"
-                 "                       [--save-crash FILE] CORPUS_DIR_OR_FILE...\n";
+  if (!parse_args(argc, argv, target, options)) {
+    std::cerr << "usage: " << target.name
+              << " [--seconds S] [--mutations N] [--seed N] [--timeout S]\n"
+                 "       [--save-crash FILE] "
+              << (target.seeds != nullptr ? "[CORPUS_DIR_OR_FILE...]" : "CORPUS_DIR_OR_FILE...")
+              << "\n";
     return 2;
   }
   std::strcpy(g_crash_path, options.crash_file.c_str());
   for (const int signal_number : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL, SIGALRM}) {
     ::signal(signal_number, on_fatal_signal);
   }
-  const std::vector<std::string> corpus = read_corpus(options.corpus);
-  if (corpus.empty()) {
-    std::cerr << "pcd_fuzz_driver: no corpus files\n";
+  for (const std::string& path : options.corpus) {
+    if (!std::filesystem::exists(path)) {
+      std::cerr << target.name << ": no corpus file or directory " << path << "\n";
+      return 2;
+    }
+  }
+  std::vector<std::string> inputs;
+  if (target.seeds != nullptr) inputs = target.seeds();
+  const std::size_t made_seeds = inputs.size();
+  for (std::string& file : read_corpus(options.corpus)) inputs.push_back(std::move(file));
+  const std::size_t corpus_files = inputs.size() - made_seeds;
+  if (inputs.empty()) {
+    std::cerr << target.name << ": no seeds and no corpus files\n";
     return 2;
   }
   const auto start = std::chrono::steady_clock::now();
@@ -159,20 +186,26 @@ int main(int argc, char** argv) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   Stats stats;
-  for (const std::string& input : corpus) {
-    if (!run_one(input, options.timeout_s, stats)) return 1;
+  stats.outcomes.assign(target.outcomes.size(), 0);
+  for (const std::string& input : inputs) {
+    if (!run_one(target, input, options.timeout_s, stats)) return 1;
   }
   flisp::fuzz::Random random(options.seed);
   std::uint64_t mutations = 0;
   for (; mutations < options.mutations && elapsed_s() < options.seconds; ++mutations) {
-    const std::string& base = corpus[random.below(corpus.size())];
-    const std::string& other = corpus[random.below(corpus.size())];
-    if (!run_one(flisp::fuzz::mutate(base, other, random), options.timeout_s, stats)) return 1;
+    const std::string& base = inputs[random.below(inputs.size())];
+    const std::string& other = inputs[random.below(inputs.size())];
+    const std::string input = target.mutate_u32_fields ? flisp::fuzz::mutate_u32(base, other, random)
+                                                       : flisp::fuzz::mutate(base, other, random);
+    if (!run_one(target, input, options.timeout_s, stats)) return 1;
   }
-  std::cout << "pcd_fuzz_driver: " << stats.runs << " inputs (" << corpus.size()
-            << " corpus files, " << mutations << " mutations, seed " << options.seed << ") in "
-            << elapsed_s() << " s: " << stats.outcomes[0] << " rejected by the loader, "
-            << stats.outcomes[1] << " loaded and refused by the planner, " << stats.outcomes[2]
-            << " planned; slowest input " << stats.slowest_ms << " ms; no crash\n";
+  std::cout << target.name << ": " << stats.runs << " inputs (";
+  if (made_seeds > 0) std::cout << made_seeds << " seeds made in code, ";
+  if (corpus_files > 0 || made_seeds == 0) std::cout << corpus_files << " corpus files, ";
+  std::cout << mutations << " mutations, seed " << options.seed << ") in " << elapsed_s() << " s";
+  for (std::size_t i = 0; i < stats.outcomes.size(); ++i) {
+    std::cout << (i == 0 ? ": " : ", ") << stats.outcomes[i] << " " << target.outcomes[i];
+  }
+  std::cout << "; slowest input " << stats.slowest_ms << " ms; no crash\n";
   return 0;
 }

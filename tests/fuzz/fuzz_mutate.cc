@@ -135,12 +135,37 @@ void mutate_once(std::string& s, const std::string& other, Random& random) {
   }
 }
 
+// Overwrites the u32 at a random offset (a length, count, size or offset field
+// when it lands on one) with an edge value or a neighbour of what is there.
+void edit_u32_field(std::string& input, Random& random) {
+  if (input.size() < 4) return;
+  const std::size_t at = random.below(input.size() - 3);
+  std::uint32_t value = 0;
+  std::memcpy(&value, input.data() + at, 4);
+  static const std::uint32_t kEdges[] = {0,    1,     2,          4,          7,         8, 12, 255,
+                                         4096, 65535, 0x7FFFFFFF, 0x80000000, 0xFFFFFFFF};
+  switch (random.below(3)) {
+    case 0: value = kEdges[random.below(std::size(kEdges))]; break;
+    case 1: value += static_cast<std::uint32_t>(random.below(9)) - 4; break;
+    default: value = static_cast<std::uint32_t>(input.size() - random.below(64)); break;
+  }
+  std::memcpy(input.data() + at, &value, 4);
+}
+
 }  // namespace
 
 std::string mutate(const std::string& input, const std::string& other, Random& random) {
   std::string s = input;
   const std::size_t count = 1 + random.below(4);
   for (std::size_t i = 0; i < count; ++i) mutate_once(s, other, random);
+  return s;
+}
+
+std::string mutate_u32(const std::string& input, const std::string& other, Random& random) {
+  std::string s = random.below(2) == 0 ? mutate(input, other, random) : input;
+  for (std::size_t edits = random.below(3) + (s == input ? 1 : 0); edits > 0; --edits) {
+    edit_u32_field(s, random);
+  }
   return s;
 }
 

@@ -1,5 +1,6 @@
 // The standalone fuzz driver's mutations (fuzz_driver.cc): deterministic for a
-// seed, aimed at what a PCD reader trusts (header numbers, DATA kinds, sizes).
+// seed, aimed at what a PCD reader trusts (header numbers, DATA kinds, sizes)
+// and, with mutate_u32, at a binary format's u32 lengths and counts.
 #pragma once
 
 #include <cstdint>
@@ -25,5 +26,11 @@ class Random {
 /// edge values, DATA kinds swapped, header lines dropped or repeated, or a
 /// splice with `other` (another corpus file).
 std::string mutate(const std::string& input, const std::string& other, Random& random);
+
+/// For binary formats (ROS bags: FuzzTarget::mutate_u32_fields): half the time
+/// `mutate`, then 0-2 u32s at random offsets (at least 1 when `mutate` was not
+/// used) replaced by edge values, a neighbour of themselves or about the
+/// input's size.
+std::string mutate_u32(const std::string& input, const std::string& other, Random& random);
 
 }  // namespace flisp::fuzz

@@ -2,13 +2,11 @@
 // McapReader's scan with every chunk decompressed and walked, `flisp info`'s
 // reader (summary and --verify), the MessageSource (all messages, seek), and
 // recovery. libFuzzer's entry point; built with clang (FLISP_FUZZ=ON) or with
-// mcap_fuzz_driver.cc's standalone main (ctest fuzz_mcap_short).
+// fuzz_driver.cc's standalone main (ctest fuzz_mcap_short).
 //
 // Acceptable: a McapError. Anything else thrown reaches the driver (a failure);
 // these abort: a source whose log times go backwards, or a recovered file that
 // does not read back with the messages recovery says it kept.
-#include "tests/fuzz/mcap_fuzz.h"
-
 #include <unistd.h>
 
 #include <cstdio>
@@ -20,10 +18,27 @@
 #include "components/recording/mcap_reader.h"
 #include "components/recording/mcap_recover.h"
 #include "components/recording/mcap_source.h"
+#include "tests/fuzz/fuzz_target.h"
 
-namespace flisp::fuzz {
-McapFuzzOutcome last_mcap_fuzz_outcome = McapFuzzOutcome::rejected;
-}  // namespace flisp::fuzz
+namespace {
+
+// How far the last input got, for the standalone driver's statistics.
+enum Outcome : int {
+  kRejected,  ///< McapReader refused it at open (magic, Header, summary)
+  kRefused,   ///< opened; a McapError later (a record, a chunk, a CRC)
+  kRead       ///< every message read by the source
+};
+int g_outcome = kRejected;
+
+}  // namespace
+
+const flisp::fuzz::FuzzTarget& flisp::fuzz::fuzz_target() {
+  static const FuzzTarget target{"mcap_fuzz_driver",
+                                 "mcap_fuzz_crash.mcap",
+                                 {"rejected at open", "refused later", "read whole"},
+                                 &g_outcome};
+  return target;
+}
 
 namespace {
 
@@ -91,11 +106,9 @@ void check_recovery(const std::string& path) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  using flisp::fuzz::last_mcap_fuzz_outcome;
-  using flisp::fuzz::McapFuzzOutcome;
   // Corrupt sizes must not allocate much: the corpus's chunks are a few KB.
   mcap::set_max_uncompressed_chunk_bytes(std::uint64_t{16} << 20);
-  last_mcap_fuzz_outcome = McapFuzzOutcome::rejected;
+  g_outcome = kRejected;
   const std::string& path = input_path();
   // Registered after `path` exists, so it runs before `path` is destroyed.
   static const bool cleanup_registered = std::atexit(remove_input_files) == 0;
@@ -116,7 +129,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const mcap::McapError&) {
     return 0;
   }
-  last_mcap_fuzz_outcome = McapFuzzOutcome::refused;
+  g_outcome = kRefused;
   try {
     mcap::McapReader reader(path);
     walk_data_section(reader);
@@ -126,6 +139,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const mcap::McapError&) {
     return 0;
   }
-  last_mcap_fuzz_outcome = McapFuzzOutcome::read;
+  g_outcome = kRead;
   return 0;
 }

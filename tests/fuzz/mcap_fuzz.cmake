@@ -1,13 +1,10 @@
 # Fuzzing the MCAP reader (components/recording): mcap_fuzz.cc is a libFuzzer
 # target, built two ways, as the PCD one (docs/build.md, "Fuzzing"):
-#  - always, with the standalone driver mcap_fuzz_driver.cc: ctest fuzz_mcap_short
+#  - always, with the standalone driver (fuzz_driver.cc): ctest fuzz_mcap_short
 #    runs the seed corpus (mcap_corpus/) and deterministic mutations for ~20 s;
 #  - with FLISP_FUZZ=ON and clang: mcap_fuzzer, instrumented (libFuzzer, ASan, UBSan).
 # mcap_make_corpus DIR regenerates mcap_corpus/ (not built by default).
-add_executable(mcap_fuzz_driver mcap_fuzz.cc mcap_fuzz_driver.cc fuzz_mutate.cc)
-target_include_directories(mcap_fuzz_driver PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(mcap_fuzz_driver PRIVATE ${FLISP_WARNINGS})
-target_link_libraries(mcap_fuzz_driver PRIVATE flisp_recording)
+flisp_fuzz_driver(mcap_fuzz_driver mcap_fuzz.cc LIBS flisp_recording)
 add_test(NAME fuzz_mcap_short
   COMMAND mcap_fuzz_driver --seconds 20 --mutations 1000000 --seed 1
     --save-crash ${CMAKE_CURRENT_BINARY_DIR}/mcap_fuzz_crash.mcap ${CMAKE_CURRENT_SOURCE_DIR}/mcap_corpus)

@@ -1,14 +1,11 @@
 # The Ouster driver's packet and pcap paths (components/ouster_os1), with their
-# own standalone driver: seeds made in code from the simulator's packets.
+# standalone driver; their seeds are made in code from the simulator's packets.
 foreach(target packets pcap)
   set(source ouster_packet_fuzz.cc)
   if(target STREQUAL "pcap")
     set(source ouster_pcap_fuzz.cc)
   endif()
-  add_executable(ouster_${target}_fuzz_driver ${source} ouster_fuzz_driver.cc fuzz_mutate.cc)
-  target_include_directories(ouster_${target}_fuzz_driver PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_options(ouster_${target}_fuzz_driver PRIVATE ${FLISP_WARNINGS})
-  target_link_libraries(ouster_${target}_fuzz_driver PRIVATE flisp_ouster_os1 flisp_ouster_test_support)
+  flisp_fuzz_driver(ouster_${target}_fuzz_driver ${source} LIBS flisp_ouster_os1 flisp_ouster_test_support)
   add_test(NAME fuzz_ouster_${target}_short
     COMMAND ouster_${target}_fuzz_driver --seconds 15 --mutations 1000000 --seed 1
       --save-crash ${CMAKE_CURRENT_BINARY_DIR}/ouster_${target}_fuzz_crash.bin)

@@ -10,12 +10,16 @@
 #include "components/ouster_os1/frame_assembler.h"
 #include "components/ouster_os1/os1_cloud.h"
 #include "components/sim_lidar/os1_packets.h"
-#include "tests/fuzz/ouster_fuzz.h"
+#include "tests/fuzz/fuzz_target.h"
 #include "tests/ouster_os1/sim_scans.h"
 
 namespace {
 
 constexpr int kColumns = 512;
+
+// How far the last input got, for the standalone driver's statistics.
+enum Outcome : int { kNoFrame, kFrames };
+int g_outcome = kNoFrame;
 
 [[noreturn]] void fail(const char* what) {
   std::fprintf(stderr, "ouster_packet_fuzz: %s\n", what);
@@ -28,9 +32,9 @@ void append(std::string& input, const std::vector<uint8_t>& datagram) {
   input.append(reinterpret_cast<const char*>(datagram.data()), datagram.size());
 }
 
-}  // namespace
-
-std::vector<std::string> flisp::fuzz::ouster_fuzz_seeds() {
+// The seeds, made in code from the simulator's packets: a whole scan, the end
+// of one and the start of the next, and packets out of order and a runt.
+std::vector<std::string> seeds() {
   const auto packets = flisp::ouster::test::sim_packets(flisp::ouster::test::sim_scan(kColumns, 5));
   const auto next = flisp::ouster::test::sim_packets(flisp::ouster::test::sim_scan(kColumns, 6));
   std::string whole, two, reordered;
@@ -40,6 +44,14 @@ std::vector<std::string> flisp::fuzz::ouster_fuzz_seeds() {
   for (std::size_t i = 0; i < 6; ++i) append(reordered, packets[(i * 5) % packets.size()]);
   append(reordered, std::vector<uint8_t>(48, 0));
   return {whole, two, reordered};
+}
+
+}  // namespace
+
+const flisp::fuzz::FuzzTarget& flisp::fuzz::fuzz_target() {
+  static const FuzzTarget target{"ouster_packets_fuzz_driver", "ouster_packets_fuzz_crash.bin",
+                                 {"gave no frame", "gave frames"}, &g_outcome, seeds};
+  return target;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -64,5 +76,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   assembler.flush();
   if (assembler.stats().frames != static_cast<uint64_t>(frames)) fail("frames miscounted");
+  g_outcome = frames > 0 ? kFrames : kNoFrame;
   return 0;
 }

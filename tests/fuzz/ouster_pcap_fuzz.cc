@@ -9,10 +9,14 @@
 #include "components/ouster_os1/frame_assembler.h"
 #include "components/ouster_os1/pcap_file.h"
 #include "components/ouster_os1/udp_extractor.h"
-#include "tests/fuzz/ouster_fuzz.h"
+#include "tests/fuzz/fuzz_target.h"
 #include "tests/ouster_os1/sim_scans.h"
 
 namespace {
+
+// How far the last input got, for the standalone driver's statistics.
+enum Outcome : int { kRefused, kRead };
+int g_outcome = kRefused;
 
 [[noreturn]] void fail(const char* what) {
   std::fprintf(stderr, "ouster_pcap_fuzz: %s\n", what);
@@ -67,15 +71,24 @@ std::string capture(const std::vector<std::vector<uint8_t>>& payloads, std::size
   return out;
 }
 
-}  // namespace
-
-std::vector<std::string> flisp::fuzz::ouster_fuzz_seeds() {
+// The seeds, made in code from the simulator's packets: a capture of three
+// packets whole, the same fragmented at a 1500-byte MTU, and one of a runt.
+std::vector<std::string> seeds() {
   auto packets = flisp::ouster::test::sim_packets(flisp::ouster::test::sim_scan(512, 5));
   packets.resize(3);
   return {capture(packets, 0), capture(packets, 1500), capture({std::vector<uint8_t>(48, 7)}, 0)};
 }
 
+}  // namespace
+
+const flisp::fuzz::FuzzTarget& flisp::fuzz::fuzz_target() {
+  static const FuzzTarget target{"ouster_pcap_fuzz_driver", "ouster_pcap_fuzz_crash.bin",
+                                 {"refused with a PcapError", "read to the end"}, &g_outcome, seeds};
+  return target;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  g_outcome = kRefused;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   flisp::ouster::FrameAssembler assembler(512, [](const flisp::ouster::LidarScan&) {});
   try {
@@ -90,6 +103,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
     extractor.finish();
+    g_outcome = kRead;
   } catch (const flisp::ouster::PcapError& error) {
     if (error.file() != "fuzz.pcap" || error.offset() > size)
       fail("an error with a wrong location");

@@ -23,14 +23,33 @@
 #include "components/pcd_io/pcd_frame.h"
 #include "components/ugv_planner/ugv_planner.h"
 
-namespace flisp::fuzz {
+namespace {
 
-PcdFuzzOutcome last_pcd_fuzz_outcome = PcdFuzzOutcome::rejected;
+// How far the last input got, for the standalone driver's statistics.
+enum Outcome : int {
+  kRejected,  ///< a PcdError from the loader's checks
+  kLoaded,    ///< loaded; the planner refused it (invalid_input or stopped)
+  kPlanned    ///< loaded and planned (ok or degraded)
+};
+int g_outcome = kRejected;
+
+}  // namespace
+
+namespace flisp::fuzz {
 
 ugv::UgvPlannerParams pcd_fuzz_planner_params() {
   ugv::UgvPlannerParams params;
   params.input.min_valid_points = 100;
   return params;
+}
+
+const FuzzTarget& fuzz_target() {
+  static const FuzzTarget target{
+      "pcd_fuzz_driver",
+      "pcd_fuzz_crash.pcd",
+      {"rejected by the loader", "loaded and refused by the planner", "planned"},
+      &g_outcome};
+  return target;
 }
 
 }  // namespace flisp::fuzz
@@ -53,9 +72,7 @@ flisp::pcd::PcdLimits fuzz_limits() {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const flisp::pcd::PcdLimits limits = fuzz_limits();
   static const flisp::ugv::UgvPlannerParams params = flisp::fuzz::pcd_fuzz_planner_params();
-  using flisp::fuzz::last_pcd_fuzz_outcome;
-  using flisp::fuzz::PcdFuzzOutcome;
-  last_pcd_fuzz_outcome = PcdFuzzOutcome::rejected;
+  g_outcome = kRejected;
   flisp::pcd::PcdFrame frame;
   try {
     frame = flisp::pcd::load_pcd_buffer(data, size, "fuzz.pcd", limits);
@@ -70,13 +87,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fail("frame size differs from its header");
   }
   if (!frame.empty() && !frame.view().check().empty()) fail("bad view:", frame.view().check());
-  last_pcd_fuzz_outcome = PcdFuzzOutcome::loaded;
+  g_outcome = kLoaded;
   static const bool skip_planner = std::getenv("PCD_FUZZ_LOADER_ONLY") != nullptr;
   if (skip_planner) return 0;
   const flisp::ugv::UgvPlan plan = flisp::ugv::plan(frame.view(), {0.0, 0.0, 9.81}, params);
   const bool planned = plan.status == flisp::ugv::PlanStatus::ok ||
                        plan.status == flisp::ugv::PlanStatus::degraded;
-  if (planned) last_pcd_fuzz_outcome = PcdFuzzOutcome::planned;
+  if (planned) g_outcome = kPlanned;
   if (!planned && !plan.path_m.empty()) fail("a path on a refused plan:", plan.reason);
   for (const Eigen::Vector3d& p : plan.path_m) {
     if (!p.allFinite()) fail("a non-finite path point:", plan.reason);

@@ -1,22 +1,12 @@
-// The PCD fuzz target (pcd_fuzz.cc): libFuzzer's entry point, and how far the
-// last input got, for the standalone driver's statistics.
+// The PCD fuzz target (pcd_fuzz.cc): libFuzzer's entry point (fuzz_target.h),
+// and the planner parameters it plans with, for make_pcd_corpus.cc.
 #pragma once
 
-#include <cstddef>
-#include <cstdint>
+#include "tests/fuzz/fuzz_target.h"
 
 #include "components/ugv_planner/ugv_planner_params.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
-
 namespace flisp::fuzz {
-
-enum class PcdFuzzOutcome {
-  rejected,  ///< a PcdError from the loader's checks
-  loaded,    ///< loaded; the planner refused it (invalid_input or stopped)
-  planned    ///< loaded and planned (ok or degraded)
-};
-extern PcdFuzzOutcome last_pcd_fuzz_outcome;
 
 /// The planner's defaults, but planning on as few as 100 points, so that the
 /// corpus's small scans (a few KB) reach every stage.
