@@ -15,12 +15,14 @@ namespace flisp::core::runtime {
 // Two participants: `dds` discovers and reads any topic as serialized bytes;
 // `health_dds` reads flisp/health typed. One participant cannot carry a type
 // both ways (DdsDomain refuses it), and `flisp topic echo flisp/health` must work.
+// What the health reader's callback writes is declared first, so that it is
+// destroyed last: the reader (and with it the callback) goes before it.
 struct TopicInspector::Impl {
+  mutable std::mutex health_mutex;
+  std::map<std::string, msg::ComponentHealth> latest_health;  // by process/component
   std::unique_ptr<DdsDomain> dds;
   std::unique_ptr<DdsDomain> health_dds;
   std::unique_ptr<DdsReader> health_reader;
-  mutable std::mutex health_mutex;
-  std::map<std::string, msg::ComponentHealth> latest_health;  // by process/component
 };
 
 TopicInspector::TopicInspector(uint32_t domain_id, const TransportSpec& transport)
