@@ -30,6 +30,7 @@ add_subdirectory(fuzz)
 add_subdirectory(ouster_os1)
 add_subdirectory(recording)
 add_subdirectory(recording/replay)
+add_subdirectory(mavlink)
 
 # The simulator's tests, one folder per simulator library (tests/sim_*).
 file(GLOB sim_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*)

@@ -51,3 +51,4 @@ target_link_libraries(make_pcd_corpus PRIVATE flisp_pcd_test_files flisp_ugv_tun
 include(${CMAKE_CURRENT_SOURCE_DIR}/ouster_fuzz.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bag_fuzz.cmake)  # ROS bags: bag_fuzz_driver, fuzz_bag_short
 include(${CMAKE_CURRENT_SOURCE_DIR}/mcap_fuzz.cmake)  # the MCAP reader (components/recording)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink_fuzz.cmake)  # the MAVLink 2 parser (components/mavlink)
