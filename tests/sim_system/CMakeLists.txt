@@ -4,6 +4,11 @@ flisp_test(sim_lockstep_determinism_test
   SOURCES lockstep_determinism_test.cc sim_probes.cc
   LIBS flisp_runtime flisp_test_support LABELS sim integration TIMEOUT 300)
 flisp_link_components(sim_lockstep_determinism_test)
+# Alone it takes 8 s; beside the full suite's heaviest tests on two cores one run
+# of its three lock-step processes had not finished its 2 s of simulated time
+# after 120 s (2026-12-13 clean-clone run; 3 runs alone passed): it runs alone
+# until that stall is understood.
+set_tests_properties(sim_lockstep_determinism_test PROPERTIES RUN_SERIAL TRUE)
 
 flisp_test(sim_deployment_test
   SOURCES sim_deployment_test.cc
