@@ -1,5 +1,6 @@
 // What `flisp info` shows of a recording, whatever its format: each reader
-// (mcap_info.h; a ROS bag reader later) fills one, print_recording_info prints it.
+// fills one (mcap_info.h for MCAP; apps/flisp/info_command.cc maps a ROS bag's
+// summary), print_recording_info prints it.
 #pragma once
 
 #include <cstdint>
