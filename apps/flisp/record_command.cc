@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/dds_target_option.h"
 #include "apps/flisp/number_option.h"
 #include "apps/flisp/signals.h"
 #include "components/recording/mcap_error.h"
@@ -97,12 +98,6 @@ double parse_seconds(const std::string& flag, const std::string& text) {
   return value;
 }
 
-uint32_t parse_domain(const std::string& text) {
-  uint64_t value = 0;
-  if (!parse_number(text, 232, value)) throw std::invalid_argument("domain id '" + text + "' must be an integer 0..232");
-  return static_cast<uint32_t>(value);
-}
-
 std::string default_output() {
   const std::time_t now = std::time(nullptr);
   std::tm tm{};
@@ -114,7 +109,7 @@ std::string default_output() {
 
 RecordOptions parse(const Args& args) {
   RecordOptions options;
-  if (const char* env = std::getenv("FLISP_DOMAIN_ID")) options.domain_id = parse_domain(env);
+  options.domain_id = default_domain_id();
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     auto value = [&]() -> const std::string& {
@@ -141,12 +136,8 @@ RecordOptions parse(const Args& args) {
       options.recorder.queue_max_bytes = parse_size(arg, value());
     } else if (arg == "--duration") {
       options.duration_s = parse_seconds(arg, value());
-    } else if (arg == "--deployment") {
-      const core::Deployment deployment = core::load_deployment(value());
-      options.domain_id = deployment.domain_id;
-      options.transport = deployment.transport;
-    } else if (arg == "--domain") {
-      options.domain_id = parse_domain(value());
+    } else if (parse_dds_target_option(arg, value, options.domain_id, options.transport)) {
+      // --deployment or --domain: read
     } else if (arg == "--recover") {
       options.recover = value();
     } else if (arg.rfind("-", 0) == 0) {

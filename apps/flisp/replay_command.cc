@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/dds_target_option.h"
 #include "apps/flisp/number_option.h"
 #include "apps/flisp/signals.h"
 #include "components/recording/replay/keyboard.h"
@@ -77,14 +78,6 @@ struct ReplayOptions {
   bool quiet = false;
 };
 
-uint32_t parse_domain(const std::string& text) {
-  uint64_t value = 0;
-  if (!parse_number(text, 232, value)) {
-    throw std::invalid_argument("domain id '" + text + "' must be an integer 0..232");
-  }
-  return static_cast<uint32_t>(value);
-}
-
 double parse_non_negative(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
@@ -105,19 +98,15 @@ void split_patterns(const std::string& text, std::vector<std::string>& into) {
 
 ReplayOptions parse(const Args& args) {
   ReplayOptions options;
-  if (const char* env = std::getenv("FLISP_DOMAIN_ID")) options.domain_id = parse_domain(env);
+  options.domain_id = default_domain_id();
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size()) throw std::invalid_argument(arg + " needs a value\n" + kUsage);
       return args[++i];
     };
-    if (arg == "--deployment") {
-      const core::Deployment deployment = core::load_deployment(value());
-      options.domain_id = deployment.domain_id;
-      options.transport = deployment.transport;
-    } else if (arg == "--domain") {
-      options.domain_id = parse_domain(value());
+    if (parse_dds_target_option(arg, value, options.domain_id, options.transport)) {
+      // --deployment or --domain: read
     } else if (arg == "--rate") {
       options.player.rate = parse_non_negative(arg, value());
     } else if (arg == "--start") {

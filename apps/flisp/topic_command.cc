@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/dds_target_option.h"
 #include "apps/flisp/signals.h"
 #include "core/deployment.h"
 #include "core/introspection/cdr_decoder.h"
@@ -55,15 +56,6 @@ const char* kUsage =
     "                     echo/hz wait up to 10 s for a writer of the topic\n"
     "  --duration S       echo/hz: stop after S seconds (default: at Ctrl-C)\n";
 
-uint32_t parse_domain(const std::string& text) {
-  char* end = nullptr;
-  const unsigned long value = std::strtoul(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value > 232) {
-    throw std::invalid_argument("domain id '" + text + "' must be an integer 0..232");
-  }
-  return static_cast<uint32_t>(value);
-}
-
 uint64_t parse_count(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
@@ -84,7 +76,7 @@ double parse_seconds(const std::string& flag, const std::string& text) {
 
 TopicOptions parse(const Args& args) {
   TopicOptions options;
-  if (const char* env = std::getenv("FLISP_DOMAIN_ID")) options.domain_id = parse_domain(env);
+  options.domain_id = default_domain_id();
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
@@ -92,12 +84,8 @@ TopicOptions parse(const Args& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument(arg + " needs a value");
       return args[++i];
     };
-    if (arg == "--deployment") {
-      const core::Deployment deployment = core::load_deployment(value());
-      options.domain_id = deployment.domain_id;
-      options.transport = deployment.transport;
-    } else if (arg == "--domain") {
-      options.domain_id = parse_domain(value());
+    if (parse_dds_target_option(arg, value, options.domain_id, options.transport)) {
+      // --deployment or --domain: read
     } else if (arg == "--settle") {
       options.settle_s = parse_seconds(arg, value());
     } else if (arg == "--duration") {
