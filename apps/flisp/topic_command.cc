@@ -47,7 +47,7 @@ constexpr std::chrono::milliseconds kWriterWait(10000);
 const char* kUsage =
     "usage: flisp topic list [options]\n"
     "       flisp topic echo TOPIC [--count N] [--json] [--full] [options]\n"
-    "       flisp topic hz TOPIC [options]\n"
+    "       flisp topic hz TOPIC [options]   (rate by the writers' timestamps)\n"
     "       flisp topic info TOPIC [options]\n"
     "options:\n"
     "  --deployment FILE  use its DDS domain and transport settings\n"
@@ -248,35 +248,65 @@ int echo(TopicInspector& inspector, const TopicOptions& options, StopWhen& stop)
   return kExitOk;
 }
 
+// Mean, min, max and standard deviation of the gaps between sorted times (s).
+struct PeriodStats {
+  double mean = 0.0, min = 0.0, max = 0.0, std_dev = 0.0;
+};
+
+PeriodStats period_stats(std::vector<double> times_s) {
+  std::sort(times_s.begin(), times_s.end());
+  std::vector<double> periods;
+  for (std::size_t i = 1; i < times_s.size(); ++i) periods.push_back(times_s[i] - times_s[i - 1]);
+  PeriodStats stats;
+  for (double p : periods) stats.mean += p;
+  stats.mean /= static_cast<double>(periods.size());
+  for (double p : periods) stats.std_dev += (p - stats.mean) * (p - stats.mean);
+  stats.std_dev = std::sqrt(stats.std_dev / static_cast<double>(periods.size()));
+  stats.min = *std::min_element(periods.begin(), periods.end());
+  stats.max = *std::max_element(periods.begin(), periods.end());
+  return stats;
+}
+
+double steady_now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The rate is taken from the writers' source timestamps: a reader that was
+// starved for a moment receives a burst, and arrival times alone would then
+// report a rate the writer never had. The arrival rate and jitter are shown
+// beside it, as they are what a consumer on this host sees.
 int hz(TopicInspector& inspector, const TopicOptions& options, StopWhen& stop) {
+  struct Arrival {
+    double received_s;  // steady clock of this process
+    double written_s;   // the writer's source timestamp
+  };
   std::mutex mutex;
-  std::vector<double> arrivals_s;  // steady clock, last 10 s
-  auto subscription = inspector.subscribe(options.topic, [&](core::runtime::SerializedSample&&) {
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  std::vector<Arrival> arrivals;  // the last 10 s
+  auto subscription = inspector.subscribe(options.topic, [&](core::runtime::SerializedSample&& sample) {
+    const double now = steady_now_s();
     std::lock_guard<std::mutex> lock(mutex);
-    arrivals_s.push_back(now);
+    arrivals.push_back({now, static_cast<double>(sample.source_time_ns) * 1e-9});
   });
   stop.wait([&] {
     std::lock_guard<std::mutex> lock(mutex);
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    arrivals_s.erase(arrivals_s.begin(), std::find_if(arrivals_s.begin(), arrivals_s.end(),
-                                                      [&](double t) { return t >= now - 10.0; }));
-    if (arrivals_s.size() < 2) {
+    const double now = steady_now_s();
+    arrivals.erase(arrivals.begin(), std::find_if(arrivals.begin(), arrivals.end(),
+                                                  [&](const Arrival& a) { return a.received_s >= now - 10.0; }));
+    if (arrivals.size() < 2) {
       std::cout << "no new messages\n" << std::flush;
       return;
     }
-    std::vector<double> periods;
-    for (std::size_t i = 1; i < arrivals_s.size(); ++i) periods.push_back(arrivals_s[i] - arrivals_s[i - 1]);
-    double mean = 0.0;
-    for (double p : periods) mean += p;
-    mean /= static_cast<double>(periods.size());
-    double variance = 0.0;
-    for (double p : periods) variance += (p - mean) * (p - mean);
-    const double std_dev = std::sqrt(variance / static_cast<double>(periods.size()));
-    std::cout << std::fixed << std::setprecision(3) << "average rate: " << 1.0 / mean << " Hz\n"
-              << "\tmin: " << *std::min_element(periods.begin(), periods.end())
-              << "s max: " << *std::max_element(periods.begin(), periods.end()) << "s std dev: "
-              << std_dev << "s window: " << arrivals_s.size() << "\n"
+    std::vector<double> written, received;
+    for (const Arrival& a : arrivals) {
+      written.push_back(a.written_s);
+      received.push_back(a.received_s);
+    }
+    const PeriodStats sent = period_stats(written);
+    const PeriodStats got = period_stats(received);
+    std::cout << std::fixed << std::setprecision(3) << "average rate: " << 1.0 / sent.mean << " Hz\n"
+              << "\tmin: " << sent.min << "s max: " << sent.max << "s std dev: " << sent.std_dev
+              << "s window: " << arrivals.size() << "\n"
+              << "\treceived: " << 1.0 / got.mean << " Hz, arrival std dev: " << got.std_dev << "s\n"
               << std::flush;
   });
   return kExitOk;
