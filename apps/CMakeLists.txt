@@ -10,3 +10,4 @@ target_link_libraries(flisp PRIVATE flisp_rosbag_import)  # `flisp bag`: ROS 1 b
 target_link_libraries(flisp PRIVATE flisp_uav_sim_frames)
 flisp_link_components(flisp)
 target_link_libraries(flisp PRIVATE flisp_recording)  # `flisp record`, `flisp info`: MCAP recordings
+target_link_libraries(flisp PRIVATE flisp_point_cloud_utils)  # `flisp bench record`: Ouster-layout clouds

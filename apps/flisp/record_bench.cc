@@ -32,6 +32,7 @@
 
 #include "apps/flisp/number_option.h"
 #include "apps/flisp/signals.h"
+#include "components/point_cloud_utils/ouster_point_layout.h"
 #include "components/recording/replay/cdr_deserializer.h"
 #include "components/recording/replay/open_recording.h"
 #include "components/recording/replay/player.h"
@@ -62,7 +63,6 @@ const char* kUsage =
 
 constexpr uint32_t kBeams = 64;
 constexpr uint32_t kColumns = 1024;
-constexpr uint32_t kPointStep = 48;  // the simulator's (ouster_ros PointOS) layout
 constexpr int kImuPerCloud = 10;      // 100 Hz IMU, 10 Hz clouds
 constexpr auto kImuPeriod = std::chrono::milliseconds(10);
 constexpr double kCpuTargetPercent = 20.0;
@@ -70,58 +70,30 @@ constexpr auto kMatchTimeout = std::chrono::seconds(30);
 constexpr auto kDrainTime = std::chrono::seconds(1);  // before the recorder is stopped
 constexpr auto kSettleAfterMatch = std::chrono::seconds(1);
 
-msg::PointField field(const char* name, uint32_t offset, msg::PointFieldType type) {
-  msg::PointField f;
-  f.name(name);
-  f.offset(offset);
-  f.datatype(type);
-  f.count(1);
-  return f;
-}
-
 // A tunnel-like scan (13 m tube around the sensor, range noise), so the
 // compressor sees data like the simulator's rather than zeros or noise.
 msg::PointCloud tunnel_cloud(std::mt19937& random, uint32_t frame) {
-  msg::PointCloud cloud;
-  cloud.fields({field("x", 0, msg::POINT_FIELD_FLOAT32), field("y", 4, msg::POINT_FIELD_FLOAT32),
-                field("z", 8, msg::POINT_FIELD_FLOAT32), field("intensity", 16, msg::POINT_FIELD_FLOAT32),
-                field("t", 20, msg::POINT_FIELD_UINT32), field("reflectivity", 24, msg::POINT_FIELD_UINT16),
-                field("ring", 26, msg::POINT_FIELD_UINT16), field("ambient", 28, msg::POINT_FIELD_UINT16),
-                field("range", 32, msg::POINT_FIELD_UINT32)});
-  cloud.height(kBeams);
-  cloud.width(kColumns);
-  cloud.point_step(kPointStep);
-  cloud.row_step(kPointStep * kColumns);
+  msg::PointCloud cloud = cloud::make_ouster_cloud(kBeams, kColumns);  // the simulator's layout
   cloud.is_dense(false);
   cloud.header().frame_id("os_lidar");
   cloud.header().seq(frame);
-  std::vector<uint8_t>& data = cloud.data();
-  data.assign(static_cast<std::size_t>(kPointStep) * kColumns * kBeams, 0);
   std::normal_distribution<float> noise(0.0f, 0.02f);
   for (uint32_t beam = 0; beam < kBeams; ++beam) {
     const float altitude = (16.611f - 33.222f * static_cast<float>(beam) / (kBeams - 1)) * 0.0174533f;
     for (uint32_t column = 0; column < kColumns; ++column) {
       const float azimuth = 6.2831853f * static_cast<float>(column) / kColumns;
       const float range = std::min(6.5f / std::max(std::abs(std::sin(altitude)), 0.05f), 120.0f) + noise(random);
-      const float x = range * std::cos(altitude) * std::cos(azimuth);
-      const float y = range * std::cos(altitude) * std::sin(azimuth);
-      const float z = range * std::sin(altitude);
-      const float intensity = 100.0f + 50.0f * std::sin(0.1f * static_cast<float>(column + frame));
-      const uint32_t t = column * 97656;  // 100 ms over the columns
-      const uint16_t reflectivity = static_cast<uint16_t>(20 + beam % 30);
-      const uint16_t ring = static_cast<uint16_t>(beam);
-      const uint16_t ambient = static_cast<uint16_t>(300 + column % 50);
-      const uint32_t range_mm = static_cast<uint32_t>(range * 1000.0f);
-      uint8_t* point = data.data() + (static_cast<std::size_t>(beam) * kColumns + column) * kPointStep;
-      std::memcpy(point + 0, &x, 4);
-      std::memcpy(point + 4, &y, 4);
-      std::memcpy(point + 8, &z, 4);
-      std::memcpy(point + 16, &intensity, 4);
-      std::memcpy(point + 20, &t, 4);
-      std::memcpy(point + 24, &reflectivity, 2);
-      std::memcpy(point + 26, &ring, 2);
-      std::memcpy(point + 28, &ambient, 2);
-      std::memcpy(point + 32, &range_mm, 4);
+      cloud::OusterPoint point;
+      point.x = range * std::cos(altitude) * std::cos(azimuth);
+      point.y = range * std::cos(altitude) * std::sin(azimuth);
+      point.z = range * std::sin(altitude);
+      point.intensity = 100.0f + 50.0f * std::sin(0.1f * static_cast<float>(column + frame));
+      point.t_ns = column * 97656;  // 100 ms over the columns
+      point.reflectivity = static_cast<uint16_t>(20 + beam % 30);
+      point.ring = static_cast<uint16_t>(beam);
+      point.ambient = static_cast<uint16_t>(300 + column % 50);
+      point.range_mm = static_cast<uint32_t>(range * 1000.0f);
+      cloud::set_ouster_point(cloud, static_cast<std::size_t>(beam) * kColumns + column, point);
     }
   }
   return cloud;

@@ -1,31 +1,13 @@
 #include "components/ouster_os1/os1_cloud.h"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
+#include "components/point_cloud_utils/ouster_point_layout.h"
 #include "core/clock.h"
 
 namespace flisp::ouster {
-
-namespace {
-
-msg::PointField field(const char* name, uint32_t offset, msg::PointFieldType type) {
-  msg::PointField f;
-  f.name(name);
-  f.offset(offset);
-  f.datatype(type);
-  f.count(1);
-  return f;
-}
-
-template <class T>
-void put(uint8_t* point, uint32_t offset, T value) {
-  std::memcpy(point + offset, &value, sizeof value);
-}
-
-}  // namespace
 
 CloudProjector::CloudProjector(const BeamIntrinsics& intrinsics, int columns) : columns_(columns) {
   const std::string problem = intrinsics.problem();
@@ -61,23 +43,10 @@ msg::PointCloud CloudProjector::project(const LidarScan& scan, const std::string
                                 " columns given to the projector of " + std::to_string(columns_));
   }
   const int beams = kPixelsPerColumn;
-  msg::PointCloud cloud;
+  msg::PointCloud cloud = cloud::make_ouster_cloud(static_cast<uint32_t>(beams),
+                                                   static_cast<uint32_t>(columns_));
   cloud.header().stamp(core::to_msg_time(static_cast<core::TimeNs>(scan.start_ns())));
   cloud.header().frame_id(frame_id);
-  cloud.fields(
-      {field("x", 0, msg::POINT_FIELD_FLOAT32), field("y", 4, msg::POINT_FIELD_FLOAT32),
-       field("z", 8, msg::POINT_FIELD_FLOAT32), field("intensity", 16, msg::POINT_FIELD_FLOAT32),
-       field("t", 20, msg::POINT_FIELD_UINT32), field("reflectivity", 24, msg::POINT_FIELD_UINT16),
-       field("ring", 26, msg::POINT_FIELD_UINT16), field("ambient", 28, msg::POINT_FIELD_UINT16),
-       field("range", 32, msg::POINT_FIELD_UINT32)});
-  cloud.height(static_cast<uint32_t>(beams));
-  cloud.width(static_cast<uint32_t>(columns_));
-  cloud.is_bigendian(false);
-  cloud.point_step(kPointStep);
-  cloud.row_step(kPointStep * static_cast<uint32_t>(columns_));
-  std::vector<uint8_t>& data = cloud.data();
-  data.assign(static_cast<std::size_t>(cloud.row_step()) * cloud.height(), 0);
-
   const std::vector<uint32_t> offsets = scan.column_offsets_ns();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   bool dense = true;
@@ -86,25 +55,24 @@ msg::PointCloud CloudProjector::project(const LidarScan& scan, const std::string
       const std::size_t i = static_cast<std::size_t>(b) * columns_ + static_cast<std::size_t>(c);
       const Pixel& p = pixels_[i];
       const LidarPixel& pixel = scan.at(b, p.measurement);
-      uint8_t* point = data.data() + i * kPointStep;
+      cloud::OusterPoint point;
       // Pixels of missing or invalid columns were left zero by the assembler.
       if (pixel.range_mm == 0) {
         dense = false;
-        put(point, 0, nan);
-        put(point, 4, nan);
-        put(point, 8, nan);
+        point.x = point.y = point.z = nan;
       } else {
         const double r_m = pixel.range_mm * 1e-3;
-        put(point, 0, static_cast<float>(p.origin[0] + r_m * p.direction[0]));
-        put(point, 4, static_cast<float>(p.origin[1] + r_m * p.direction[1]));
-        put(point, 8, static_cast<float>(p.origin[2] + r_m * p.direction[2]));
+        point.x = static_cast<float>(p.origin[0] + r_m * p.direction[0]);
+        point.y = static_cast<float>(p.origin[1] + r_m * p.direction[1]);
+        point.z = static_cast<float>(p.origin[2] + r_m * p.direction[2]);
       }
-      put(point, 16, static_cast<float>(pixel.signal));
-      put(point, 20, offsets[static_cast<std::size_t>(p.measurement)]);
-      put(point, 24, pixel.reflectivity);
-      put(point, 26, static_cast<uint16_t>(b));
-      put(point, 28, pixel.near_ir);
-      put(point, 32, pixel.range_mm);
+      point.intensity = static_cast<float>(pixel.signal);
+      point.t_ns = offsets[static_cast<std::size_t>(p.measurement)];
+      point.reflectivity = pixel.reflectivity;
+      point.ring = static_cast<uint16_t>(b);
+      point.ambient = pixel.near_ir;
+      point.range_mm = pixel.range_mm;
+      cloud::set_ouster_point(cloud, i, point);
     }
   }
   cloud.is_dense(dense);

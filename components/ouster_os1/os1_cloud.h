@@ -2,16 +2,9 @@
 // destaggered (every column one azimuth), XYZ by Ouster's model with the
 // unit's beam intrinsics (beam_intrinsics.h), in the LiDAR frame.
 //
-// The point layout is the simulator's (components/sim_lidar/os1_cloud.h, the
-// ouster_ros PointOS layout), so the planner takes either; readers go by name:
-//   x, y, z      float32 @0, @4, @8  [m]; NaN for no return (range 0, invalid or missing column)
-//   intensity    float32 @16         signal photons
-//   t            uint32  @20         [ns] from header.stamp (the time of measurement 0)
-//   reflectivity uint16  @24
-//   ring         uint16  @26         beam
-//   ambient      uint16  @28         near-IR photons
-//   range        uint32  @32         [mm], 0: no return
-// point_step 48; is_dense false when any point is NaN.
+// Points in the ouster_ros layout (components/point_cloud_utils/ouster_point_layout.h),
+// as the simulator's, so the planner takes either; NaN for no return (range 0,
+// invalid or missing column); is_dense false when any point is NaN.
 #pragma once
 
 #include <cstdint>
@@ -23,8 +16,6 @@
 #include "flisp/msg/point_cloud.h"
 
 namespace flisp::ouster {
-
-constexpr uint32_t kPointStep = 48;
 
 /// Precomputed per-pixel geometry for one mode: for destaggered column c of
 /// beam b, which measurement it is, its unit direction and the beam origin.

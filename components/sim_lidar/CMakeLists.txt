@@ -4,7 +4,7 @@
 flisp_library(flisp_sim_lidar
   SOURCES beam_intrinsics.cc vehicle_motion.cc os1_model.cc os1_cloud.cc os1_packets.cc
           udp_packet_sender.cc
-  LIBS flisp_sim_raycast flisp_msgs flisp_core Threads::Threads)
+  LIBS flisp_sim_raycast flisp_point_cloud_utils flisp_msgs flisp_core Threads::Threads)
 
 flisp_component(flisp_sim_lidar_component
   SOURCES component/os1_lidar_params.cc component/os1_lidar_component.cc
