@@ -46,6 +46,7 @@ struct Harness {
   std::optional<std::pair<double, double>> command;  // pan, tilt rate; none: silent
   std::vector<std::pair<double, msg::GimbalState>> states;  // with arrival wall time
   std::vector<double> image_times;
+  std::vector<double> image_means;  // grey level of each image, as image_times
   std::vector<double> cloud_times;
   std::optional<msg::Image> image;
   std::optional<msg::PointCloud> cloud;
@@ -55,6 +56,7 @@ struct Harness {
     command.reset();
     states.clear();
     image_times.clear();
+    image_means.clear();
     cloud_times.clear();
     image.reset();
     cloud.reset();
@@ -128,6 +130,9 @@ class Sink : public core::Component {
     declare_input<msg::Image>("image", [](const core::MessagePtr<msg::Image>& m) {
       std::lock_guard<std::mutex> lock(harness().mutex);
       harness().image_times.push_back(wall_seconds());
+      double sum = 0.0;
+      for (uint8_t level : m->data()) sum += level;
+      harness().image_means.push_back(m->data().empty() ? 0.0 : sum / static_cast<double>(m->data().size()));
       harness().image = *m;
     });
     declare_input<msg::PointCloud>("cloud", [](const core::MessagePtr<msg::PointCloud>& m) {
@@ -271,6 +276,38 @@ TEST_CASE("sim/gimbal_rig pans on command and stops when commands stop",
   CHECK(stopped.pan_rate() == 0.0);
   CHECK(stopped.pan() == later.pan());
   CHECK(stopped.tilt() == Approx(-0.2 * 1.3).margin(0.1));
+}
+
+TEST_CASE("sim/gimbal_rig blinds its camera for the configured window", "[sim_gimbal_component]") {
+  harness().reset();
+  Running running(52, "faults: {camera_blind_after_s: 0.5, camera_blind_duration_s: 1.0}");
+  REQUIRE(flisp::test::wait_until([] { return !harness().image_times.empty(); }, 10s));
+  std::this_thread::sleep_for(2500ms);
+  std::lock_guard<std::mutex> lock(harness().mutex);
+  const double first = harness().image_times.front();
+  // Per window: images seen, and those as expected (dark before and after, saturated during).
+  std::size_t before = 0, dark_before = 0, during = 0, saturated = 0, after = 0, dark_after = 0;
+  for (std::size_t i = 0; i < harness().image_times.size(); ++i) {
+    const double t = harness().image_times[i] - first;
+    const double mean = harness().image_means[i];
+    // Arrival times lag the stamps a little: leave 0.2 s either side of each edge.
+    if (t < 0.3) {
+      ++before;
+      dark_before += mean < 12.0;
+    } else if (t > 0.7 && t < 1.3) {
+      ++during;
+      saturated += mean == 255.0;
+    } else if (t > 1.7) {
+      ++after;
+      dark_after += mean < 12.0;
+    }
+  }
+  CHECK(before >= 3);
+  CHECK(dark_before == before);
+  CHECK(during >= 10);
+  CHECK(saturated == during);
+  CHECK(after >= 10);
+  CHECK(dark_after == after);
 }
 
 TEST_CASE("sim/gimbal_rig rejects bad parameters naming them", "[sim_gimbal_component]") {

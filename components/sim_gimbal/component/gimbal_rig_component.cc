@@ -37,6 +37,8 @@ struct GimbalRigParams {
   std::vector<double> uav_half_extents{0.25, 0.25, 0.08};
   LivoxParams livox;
   double state_rate_hz = 100.0;
+  double camera_blind_after_s = -1.0;
+  double camera_blind_duration_s = 0.0;
   double camera_rate_hz = 30.0;
   uint64_t seed = 1;
   std::string base_frame = "gimbal_base";
@@ -137,6 +139,13 @@ struct GimbalRigParams {
     d.field("livox.range_noise_m", livox.range_noise_m, "std. dev. of the range [m]")
         .range(0.0, 1.0);
 
+    d.field("faults.camera_blind_after_s", camera_blind_after_s,
+            "fault injection: seconds after the first image at which a light shines into "
+            "the lens and every pixel saturates at 255; < 0: never [s]")
+        .range(-1.0, 1e6);
+    d.field("faults.camera_blind_duration_s", camera_blind_duration_s,
+            "how long the camera stays blinded [s]")
+        .range(0.0, 1e6);
     d.field("state_rate_hz", state_rate_hz, "gimbal steps and state messages per second [Hz]")
         .range(50.0, 1000.0);
     d.field("seed", seed, "seed of the image and range noise (same seed, same run)");
@@ -299,7 +308,11 @@ class SimGimbalRig : public core::Component {
         uav.reset();
       }
     }
-    const MonoImage picture = renderer_.render(rig->world_from_camera_optical, uav, image_frames_++);
+    MonoImage picture = renderer_.render(rig->world_from_camera_optical, uav, image_frames_++);
+    if (!first_image_) first_image_ = now;
+    if (blinded(core::ns_to_seconds(now - *first_image_))) {
+      std::fill(picture.data.begin(), picture.data.end(), uint8_t{255});
+    }
     msg::Image image;
     image.header().stamp(core::to_msg_time(now));
     image.header().frame_id(params_.camera_frame);
@@ -310,6 +323,12 @@ class SimGimbalRig : public core::Component {
     image.step(picture.width);
     image.data(picture.data);
     image_out_.publish(std::move(image));
+  }
+
+  bool blinded(double since_first_image_s) const {
+    const double from = params_.camera_blind_after_s;
+    return from >= 0.0 && since_first_image_s >= from &&
+           since_first_image_s < from + params_.camera_blind_duration_s;
   }
 
   void publish_cloud() {
@@ -345,6 +364,7 @@ class SimGimbalRig : public core::Component {
   core::StampedHistory<msg::GimbalCommand> commands_;
   core::MessagePtr<msg::GimbalCommand> applied_;
   std::optional<core::TimeNs> last_step_;
+  std::optional<core::TimeNs> first_image_;
   uint64_t image_frames_ = 0;
   uint64_t cloud_frames_ = 0;
   bool said_waiting_ = false;
