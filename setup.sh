@@ -16,6 +16,7 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   libzstd-dev liblz4-dev libbz2-dev zlib1g-dev
   iproute2 procps
+  openssl
 )
 # Only the test suite needs these: independent tools that read what our code
 # writes or write what it reads (tcpdump captures the simulated OS1's UDP

@@ -11,3 +11,4 @@ target_link_libraries(flisp PRIVATE flisp_uav_sim_frames)
 flisp_link_components(flisp)
 target_link_libraries(flisp PRIVATE flisp_recording)  # `flisp record`, `flisp info`: MCAP recordings
 target_link_libraries(flisp PRIVATE flisp_point_cloud_utils)  # `flisp bench record`: Ouster-layout clouds
+target_link_libraries(flisp PRIVATE flisp_security)  # `flisp security init`

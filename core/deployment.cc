@@ -304,6 +304,17 @@ TransportSpec read_transport(const Reader& reader, const Entry& entry) {
   return transport;
 }
 
+// `security: {enabled: true, dir: DIR}`; DIR relative to the deployment file.
+SecuritySpec read_security(const Reader& reader, const Entry& entry, const std::string& file) {
+  reader.expect_keys(entry, {"enabled", "dir"});
+  SecuritySpec security;
+  security.enabled = reader.boolean(reader.need(entry, "enabled"));
+  std::filesystem::path dir = reader.non_empty_text(reader.need(entry, "dir"));
+  if (dir.is_relative()) dir = std::filesystem::absolute(std::filesystem::path(file).parent_path() / dir);
+  security.dir = dir.lexically_normal().string();
+  return security;
+}
+
 std::vector<HostSpec> read_hosts(const Reader& reader, const std::optional<Entry>& entry) {
   if (!entry) return {HostSpec{"localhost", "127.0.0.1", {}}};
   std::vector<HostSpec> hosts;
@@ -427,8 +438,8 @@ Deployment parse_deployment(const std::string& yaml_text, const std::string& fil
       ParameterTree::parse(substitute_arguments(yaml_text, file, arguments), file);
   const Reader reader(file);
   const Entry root = reader.root(document.node());
-  reader.expect_keys(root, {"name", "domain_id", "arguments", "clock", "transport", "hosts",
-                            "processes", "external_topics"});
+  reader.expect_keys(root, {"name", "domain_id", "arguments", "clock", "transport", "security",
+                            "hosts", "processes", "external_topics"});
 
   Deployment deployment;
   deployment.file = file;
@@ -440,6 +451,9 @@ Deployment parse_deployment(const std::string& yaml_text, const std::string& fil
   }
   if (const auto transport = reader.find(root, "transport")) {
     deployment.transport = read_transport(reader, *transport);
+  }
+  if (const auto security = reader.find(root, "security")) {
+    deployment.transport.security = read_security(reader, *security, file);
   }
   deployment.hosts = read_hosts(reader, reader.find(root, "hosts"));
 

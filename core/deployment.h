@@ -57,6 +57,16 @@ struct HostSpec {
   SourceLocation where;
 };
 
+/// DDS Security (Fast DDS built-in plugins: PKI-DH, Access-Permissions,
+/// AES-GCM-GMAC) with the files `flisp security init` makes (docs/security.md).
+struct SecuritySpec {
+  bool enabled = false;
+  std::string dir;       ///< absolute: the deployment's `security.dir`, relative to its file
+  /// Whose certificate and permissions a participant uses: a process uses its
+  /// host's; a tool its --identity (default "operator").
+  std::string identity;
+};
+
 struct TransportSpec {
   bool shared_memory = true;            ///< same-host traffic through shared memory
   uint32_t shm_segment_bytes = 16u << 20;  ///< per-participant segment; >= 4x largest sample
@@ -65,6 +75,7 @@ struct TransportSpec {
   std::vector<std::string> interfaces;     ///< UDP interface allow-list (empty: all)
   std::vector<std::string> peers;          ///< unicast discovery peers (IP addresses)
   bool multicast_discovery = true;
+  SecuritySpec security;                   ///< from the deployment's top-level `security`
 };
 
 struct ClockSpec {

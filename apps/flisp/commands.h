@@ -20,6 +20,7 @@ int bag_command(const Args& args);
 int record_command(const Args& args);
 int info_command(const Args& args);
 int replay_command(const Args& args);
+int security_command(const Args& args);
 
 /// Exit statuses shared by the subcommands.
 constexpr int kExitOk = 0;

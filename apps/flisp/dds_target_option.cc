@@ -25,7 +25,17 @@ bool parse_dds_target_option(const std::string& flag, const std::function<const 
   if (flag == "--deployment") {
     const core::Deployment deployment = core::load_deployment(value());
     domain_id = deployment.domain_id;
+    const std::string identity = transport.security.identity;  // an --identity given before
     transport = deployment.transport;
+    transport.security.identity = identity;
+    if (identity.empty()) {
+      const char* env = std::getenv("FLISP_SECURITY_IDENTITY");
+      if (env != nullptr) transport.security.identity = env;
+    }
+    return true;
+  }
+  if (flag == "--identity") {
+    transport.security.identity = value();
     return true;
   }
   if (flag == "--domain") {

@@ -26,6 +26,7 @@ const Subcommand kSubcommands[] = {
     {"record", flisp::apps::record_command, "record live topics into MCAP; --recover a killed recording"},
     {"info", flisp::apps::info_command, "topics, counts, duration of a recording (MCAP, ROS 1 bag)"},
     {"replay", flisp::apps::replay_command, "publish a recording's topics at their recorded timing"},
+    {"security", flisp::apps::security_command, "init: DDS Security CA, identities and permissions"},
 };
 
 void print_usage() {

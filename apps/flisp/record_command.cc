@@ -54,6 +54,8 @@ const char* kUsage =
     "  --queue-size N        bytes waiting for the writer before messages are dropped (default 512M)\n"
     "  --duration S          stop after S seconds (default: at Ctrl-C / SIGTERM)\n"
     "  --deployment FILE     use its DDS domain and transport settings\n"
+    "  --identity NAME       with DDS Security: whose certificate to present (default\n"
+    "                        $FLISP_SECURITY_IDENTITY, else operator)\n"
     "  --domain N            DDS domain id (default: $FLISP_DOMAIN_ID, else 0)\n"
     "  --recover FILE        rebuild FILE's summary (in place, or into -o OUT): keeps every\n"
     "                        complete chunk, drops a cut-off last one\n";

@@ -43,6 +43,8 @@ const char* kUsage =
     "(pausing first), q quits; a status line shows time, progress and rate.\n"
     "options:\n"
     "  --deployment FILE   use its DDS domain and transport settings\n"
+    "  --identity NAME     with DDS Security: whose certificate to present (default\n"
+    "                      $FLISP_SECURITY_IDENTITY, else operator)\n"
     "  --domain N          DDS domain id (default: $FLISP_DOMAIN_ID, else 0)\n"
     "  --rate R            speed factor (default 1: as recorded; 2: twice as fast)\n"
     "  --start S           skip the first S seconds of the recording\n"

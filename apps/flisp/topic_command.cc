@@ -51,6 +51,8 @@ const char* kUsage =
     "       flisp topic info TOPIC [options]\n"
     "options:\n"
     "  --deployment FILE  use its DDS domain and transport settings\n"
+    "  --identity NAME    with DDS Security: whose certificate to present (default\n"
+    "                     $FLISP_SECURITY_IDENTITY, else operator)\n"
     "  --domain N         DDS domain id (default: $FLISP_DOMAIN_ID, else 0)\n"
     "  --settle S         list/info: seconds to wait for discovery (default 1.5);\n"
     "                     echo/hz wait up to 10 s for a writer of the topic\n"

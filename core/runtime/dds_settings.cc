@@ -13,6 +13,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "core/security/security_files.h"
+
 namespace flisp::core::runtime {
 
 namespace dds = eprosima::fastdds::dds;
@@ -167,6 +169,33 @@ std::string participant_user_data(const std::string& host, const std::string& pr
   return "host=" + host + ";process=" + process + ";pid=" + std::to_string(pid);
 }
 
+namespace {
+
+std::string file_uri(const std::string& path) { return "file://" + path; }
+
+}  // namespace
+
+void add_security_properties(const SecuritySpec& security, dds::DomainParticipantQos& qos) {
+  const std::string identity = security.identity.empty() ? security::kToolIdentity : security.identity;
+  const security::SecurityFiles files = security::security_files(security.dir, identity);
+  if (const std::string missing = security::missing_security_file(files, identity); !missing.empty()) {
+    throw std::invalid_argument(missing);
+  }
+  auto& properties = qos.properties().properties();
+  const auto add = [&properties](const std::string& name, const std::string& value) {
+    properties.emplace_back(name, value);
+  };
+  add("dds.sec.auth.plugin", "builtin.PKI-DH");
+  add("dds.sec.auth.builtin.PKI-DH.identity_ca", file_uri(files.ca_certificate));
+  add("dds.sec.auth.builtin.PKI-DH.identity_certificate", file_uri(files.certificate));
+  add("dds.sec.auth.builtin.PKI-DH.private_key", file_uri(files.private_key));
+  add("dds.sec.access.plugin", "builtin.Access-Permissions");
+  add("dds.sec.access.builtin.Access-Permissions.permissions_ca", file_uri(files.ca_certificate));
+  add("dds.sec.access.builtin.Access-Permissions.governance", file_uri(files.governance));
+  add("dds.sec.access.builtin.Access-Permissions.permissions", file_uri(files.permissions));
+  add("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 dds::DomainParticipantQos participant_qos(const TransportSpec& transport,
                                           const std::string& participant_name,
                                           const std::string& user_data) {
@@ -175,6 +204,7 @@ dds::DomainParticipantQos participant_qos(const TransportSpec& transport,
   qos.name(participant_name);
   qos.user_data().data_vec(std::vector<rtps::octet>(user_data.begin(), user_data.end()));
 
+  if (transport.security.enabled) add_security_properties(transport.security, qos);
   qos.transport().use_builtin_transports = false;
   if (transport.shared_memory) {
     auto shm = std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>();

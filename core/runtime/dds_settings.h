@@ -74,6 +74,14 @@ eprosima::fastdds::dds::DomainParticipantQos participant_qos(const TransportSpec
                                                              const std::string& participant_name,
                                                              const std::string& user_data);
 
+/// Fast DDS's security plugins (authentication PKI-DH, access control
+/// Access-Permissions, cryptography AES-GCM-GMAC) with the files of
+/// `security.identity` (the tools' identity when empty) in `security.dir`
+/// (core/security/security_files.h). Throws std::invalid_argument naming the
+/// missing file. participant_qos() calls it when `security.enabled`.
+void add_security_properties(const SecuritySpec& security,
+                             eprosima::fastdds::dds::DomainParticipantQos& qos);
+
 /// Writer QoS from a port's QoS: reliability, durability and KEEP_LAST `depth`
 /// history (resource limits sized to the depth, so nothing preallocates the
 /// default 100 samples, plus kWriterExtraSamples spare slots),

@@ -43,6 +43,13 @@ const ProcessSpec& find_process_or_throw(const Deployment& deployment, const std
   return *spec;
 }
 
+// A process authenticates as its host (DDS Security, docs/security.md).
+TransportSpec process_transport(const Deployment& d, const ProcessSpec& spec) {
+  TransportSpec transport = d.transport;
+  transport.security.identity = spec.host;
+  return transport;
+}
+
 std::string participant_info(const ProcessSpec& spec) {
   return "host=" + spec.host + ";process=" + spec.name + ";pid=" + std::to_string(getpid());
 }
@@ -54,7 +61,7 @@ struct Process::Impl {
         spec(find_process_or_throw(d, process_name)),
         clock(d.clock.mode),
         logger(spec.host, spec.name, clock),
-        dds(d.domain_id, d.transport, d.name + "/" + spec.name, participant_info(spec)),
+        dds(d.domain_id, process_transport(d, spec), d.name + "/" + spec.name, participant_info(spec)),
         bus(dds) {}
 
   void build();

@@ -138,6 +138,26 @@ TEST_CASE("deployment: defaults", "[deployment]") {
   CHECK(d.external_topics.empty());
 }
 
+TEST_CASE("deployment: security is off by default; its dir is relative to the file",
+          "[deployment]") {
+  CHECK_FALSE(parse_deployment(kMinimal, "demo.yaml").transport.security.enabled);
+  const std::string secured = std::string(kMinimal) + "security: {enabled: true, dir: keys}\n";
+  const Deployment d = parse_deployment(secured, "/etc/flisp/mission.yaml");
+  CHECK(d.transport.security.enabled);
+  CHECK(d.transport.security.dir == "/etc/flisp/keys");
+  CHECK(d.transport.security.identity.empty());  // a process sets its host's
+  const Deployment absolute =
+      parse_deployment(std::string(kMinimal) + "security: {enabled: false, dir: /srv/keys/}\n", "m.yaml");
+  CHECK_FALSE(absolute.transport.security.enabled);
+  CHECK(absolute.transport.security.dir == "/srv/keys/");
+  CHECK_THAT(error_of(std::string(kMinimal) + "security: {enabled: true}\n"),
+             Catch::Contains("dir"));
+  CHECK_THAT(error_of(std::string(kMinimal) + "security: {enabled: yes, dir: k}\n"),
+             Catch::Contains("enabled"));
+  CHECK_THAT(error_of(std::string(kMinimal) + "security: {enabled: true, dir: k, ca: x}\n"),
+             Catch::Contains("ca"));
+}
+
 TEST_CASE("deployment: an optional key without a value is empty", "[deployment]") {
   const Deployment d = parse_deployment(std::string(kMinimal) +
                                             "        params:\n        remap:\n        qos:\n"
@@ -196,7 +216,7 @@ TEST_CASE("deployment: a bad QoS value names the path, the value and the choices
 TEST_CASE("deployment: unknown keys are rejected everywhere with the allowed keys",
           "[deployment]") {
   CHECK(error_of(std::string(kMinimal) + "extra: 1\n") ==
-        "demo.yaml:8:1: unknown key 'extra'; allowed keys: name, domain_id, arguments, clock, transport, "
+        "demo.yaml:8:1: unknown key 'extra'; allowed keys: name, domain_id, arguments, clock, transport, security, "
         "hosts, processes, external_topics");
   CHECK(error_of(with_component_line("parms: {}")) ==
         "demo.yaml:8:9: processes[0].components[0]: unknown key 'parms'; allowed keys: name, "

@@ -8,7 +8,7 @@ target_compile_options(flisp_ouster_test_support PRIVATE ${FLISP_WARNINGS})
 target_link_libraries(flisp_ouster_test_support PUBLIC flisp_sim_lidar flisp_sim_world flisp_msgs)
 
 flisp_test(ouster_os1_test SOURCES os1_cloud_test.cc frame_assembler_test.cc pcap_test.cc
-  LIBS flisp_ouster_os1 flisp_ouster_test_support LABELS ouster)
+  LIBS flisp_ouster_os1 flisp_ouster_test_support flisp_test_support LABELS ouster)
 
 flisp_test(ouster_os1_component_test SOURCES ouster_os1_component_test.cc
   LIBS flisp_runtime flisp_ouster_test_support LABELS ouster TIMEOUT 120)

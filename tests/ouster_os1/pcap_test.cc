@@ -4,8 +4,6 @@
 // fragments of a 1500-byte MTU) and tcpdump capturing the simulator's UDP
 // sender on loopback. The sweeps read back must give the simulator's own cloud. Malformed captures: errors naming
 // the file and the byte offset, after the records before them were read.
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -27,6 +25,7 @@
 #include "components/sim_lidar/udp_packet_sender.h"
 #include "tests/ouster_os1/cloud_match.h"
 #include "tests/ouster_os1/sim_scans.h"
+#include "tests/support/tcpdump_capture.h"
 
 namespace flisp::ouster::test {
 namespace {
@@ -225,48 +224,6 @@ TEST_CASE("malformed captures are errors naming the file and the offset", "[oust
   }
 }
 
-// tcpdump writing what it captures on loopback, started and stopped by pid.
-class Tcpdump {
- public:
-  Tcpdump(const std::string& path, uint16_t port) : log_(path + ".log") {
-    pid_ = ::fork();
-    REQUIRE(pid_ >= 0);
-    if (pid_ == 0) {
-      if (std::freopen(log_.c_str(), "w", stderr) == nullptr) std::_Exit(126);
-      const std::string filter = "udp dst port " + std::to_string(port);
-      // --immediate-mode: packets reach the file at once, not when a
-      // kernel buffer block fills or times out (they would be lost at SIGINT).
-      ::execlp("tcpdump", "tcpdump", "--immediate-mode", "-i", "lo", "-U", "-n", "-s", "0", "-w",
-               path.c_str(), filter.c_str(), static_cast<char*>(nullptr));
-      std::_Exit(127);
-    }
-  }
-  ~Tcpdump() { std::remove(log_.c_str()); }
-  /// Whether tcpdump said it is capturing, within `timeout`.
-  bool wait_listening(std::chrono::seconds timeout) const {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::ifstream in(log_);
-      std::stringstream text;
-      text << in.rdbuf();
-      if (text.str().find("listening on lo") != std::string::npos) return true;
-      std::this_thread::sleep_for(50ms);
-    }
-    return false;
-  }
-  /// Stops the capture; tcpdump's exit status.
-  int stop() {
-    ::kill(pid_, SIGINT);
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
- private:
-  std::string log_;
-  pid_t pid_ = -1;
-};
-
 TEST_CASE("tcpdump's capture of the simulator's UDP stream gives the simulator's clouds",
           "[ouster_os1]") {
   {
@@ -277,7 +234,7 @@ TEST_CASE("tcpdump's capture of the simulator's UDP stream gives the simulator's
   const std::string path = temp_path("tcpdump.pcap");
   const sim::Os1Scan first = sim_scan(1024, 11, 2'000'000'000);
   const sim::Os1Scan second = sim_scan(1024, 12, 2'100'000'000);
-  Tcpdump tcpdump(path, port);
+  flisp::test::TcpdumpCapture tcpdump(path, "udp dst port " + std::to_string(port));
   if (!tcpdump.wait_listening(20s)) {
     tcpdump.stop();
     FAIL("tcpdump did not start capturing on lo (it needs root or CAP_NET_RAW)");
