@@ -19,6 +19,7 @@
 #include <optional>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "core/clock.h"
 #include "flisp/msg/header.h"
@@ -63,6 +64,13 @@ class NearestStampSync {
   /// Primaries discarded because no secondary was within the tolerance.
   uint64_t unmatched() const { return unmatched_; }
   std::size_t pending() const { return pending_.size(); }
+  /// Removes the primaries still waiting for a secondary and returns them, oldest
+  /// first (a consumer that goes on without the secondary stream).
+  std::vector<PrimaryPtr> take_pending() {
+    std::vector<PrimaryPtr> taken(pending_.begin(), pending_.end());
+    pending_.clear();
+    return taken;
+  }
 
  private:
   void resolve() {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <thread>
 
 #include "core/deployment.h"
 #include "core/errors.h"
@@ -61,18 +62,25 @@ const TunnelScan& straight_scan() {
   return scan;
 }
 
+// The path of straight_scan(): along x on the floor, level headings.
+void check_straight_path_geometry(const msg::Path& path);
+
 void check_straight_path(const msg::Path& path, Seconds stamp) {
   INFO("path reason: " << path.reason());
   CHECK(path.status() == msg::PATH_VALID);
   CHECK(path.reason().empty());
   CHECK(core::stamp_of(path) == ns(stamp));
+  check_straight_path_geometry(path);
+}
+
+void check_straight_path_geometry(const msg::Path& path) {
   CHECK(path.header().frame_id() == "os_lidar");
   REQUIRE(path.poses().size() >= 2);  // collinear points are pruned
   CHECK(path.poses().front().pose().position().x() < 3.0);
   CHECK(path.poses().back().pose().position().x() == Approx(49.5).margin(1.5));
   for (const msg::PoseStamped& pose : path.poses()) {
     CHECK(pose.header().frame_id() == "os_lidar");
-    CHECK(core::stamp_of(pose) == ns(stamp));
+    CHECK(core::stamp_of(pose) == core::stamp_of(path));
     CHECK(std::abs(pose.pose().position().y()) < 0.05);
     CHECK(pose.pose().position().z() == Approx(-1.2).margin(0.1));  // the floor under the LiDAR
     CHECK(std::abs(yaw_of(pose.pose().orientation())) < 0.01);
@@ -262,6 +270,43 @@ TEST_CASE("no IMU: a stale-input status and an empty invalid path, until pairs r
   REQUIRE(harness().wait_for(1010.0));
   CHECK(harness().status_at(1010.0)->state() == msg::PLANNER_OK);
   CHECK(harness().path_at(1010.0)->status() == msg::PATH_VALID);
+}
+
+TEST_CASE("the IMU stops: clouds planned DEGRADED on the last gravity estimate, for a while",
+          "[planner_component]") {
+  Running running(124, "{imu_timeout_s: 0.2, imu_outage_limit_s: 1.0, stale_input_timeout_s: 30}");
+  const TunnelScan& scan = straight_scan();
+  for (int i = 0; i < 3; ++i) {
+    harness().send(to_cloud(scan, 1000.0 + 0.1 * i));
+    harness().send(imu_at(1000.0 + 0.1 * i + 0.005, scan.specific_force_mps2()));
+  }
+  REQUIRE(harness().wait_for(1000.2));
+  CHECK(harness().status_at(1000.2)->state() == msg::PLANNER_OK);
+  // The IMU's last sample is at 1000.205: 1000.3 is within imu_timeout_s and waits
+  // for a sample; 1000.5 and 1001.1 are planned without one; 1001.3 is past the limit.
+  // (The IMU must also have been silent for imu_timeout_s of the clock.)
+  std::this_thread::sleep_for(300ms);
+  harness().send(to_cloud(scan, 1000.3));
+  harness().send(to_cloud(scan, 1000.5));
+  REQUIRE(harness().wait_for(1000.5));
+  const auto degraded = harness().status_at(1000.5);
+  INFO(degraded->reason());
+  CHECK(degraded->state() == msg::PLANNER_DEGRADED);
+  CHECK_THAT(degraded->reason(), Catch::StartsWith("IMU: no sample for 0.295"));
+  check_straight_path_geometry(*harness().path_at(1000.5));
+  CHECK_FALSE(harness().status_at(1000.3));  // taken with 1000.5, not planned
+  harness().send(to_cloud(scan, 1001.1));
+  REQUIRE(harness().wait_for(1001.1));
+  CHECK(harness().status_at(1001.1)->state() == msg::PLANNER_DEGRADED);
+  harness().send(to_cloud(scan, 1001.3));
+  harness().send(to_cloud(scan, 1001.4));  // pushes 1001.3 out of the pairing's queue
+  std::this_thread::sleep_for(500ms);
+  CHECK_FALSE(harness().status_at(1001.3));
+  // The IMU comes back: pairs again, OK.
+  harness().send(to_cloud(scan, 1002.0));
+  harness().send(imu_at(1002.005, scan.specific_force_mps2()));
+  REQUIRE(harness().wait_for(1002.0));
+  CHECK(harness().status_at(1002.0)->state() == msg::PLANNER_OK);
 }
 
 TEST_CASE("a cloud with no tunnel in view: stopped, and an empty blocked path",

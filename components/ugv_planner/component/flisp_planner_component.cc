@@ -33,6 +33,8 @@ struct FlispPlannerParams {
   double max_skew_s = 0.05;
   double stale_input_timeout_s = 0.5;
   double stale_publish_period_s = 0.1;
+  double imu_timeout_s = 0.3;
+  double imu_outage_limit_s = 10.0;
   double imu_roll_rad = 0.0;
   double imu_pitch_rad = 0.0;
   double imu_yaw_rad = 0.0;
@@ -51,6 +53,14 @@ struct FlispPlannerParams {
     d.field("stale_publish_period_s", stale_publish_period_s,
             "how often staleness is checked, and the stale status and path republished [s]")
         .range(0.01, 10.0);
+    d.field("imu_timeout_s", imu_timeout_s,
+            "a cloud stamped this long after the last IMU sample: the IMU has stopped, and "
+            "the cloud is planned on with the gravity filter's last estimate, DEGRADED [s]")
+        .range(0.01, 10.0);
+    d.field("imu_outage_limit_s", imu_outage_limit_s,
+            "how long after the last IMU sample clouds are still planned on that way; after "
+            "it, none is (stale input) [s]")
+        .range(0.0, 600.0);
     d.field("lidar_from_imu.roll_rad", imu_roll_rad,
             "IMU mounting: roll of the IMU frame in the LiDAR frame, R = Rz(yaw) Ry(pitch) "
             "Rx(roll) [rad]")
@@ -113,10 +123,19 @@ class FlispPlannerComponent : public core::Component {
         [this](const core::MessagePtr<msg::PointCloud>& cloud,
                const core::MessagePtr<msg::Imu>& imu) { on_pair(*cloud, *imu); });
     declare_input<msg::PointCloud>(
-        "cloud", [this](const core::MessagePtr<msg::PointCloud>& m) { sync_->add_primary(m); },
+        "cloud",
+        [this](const core::MessagePtr<msg::PointCloud>& m) {
+          sync_->add_primary(m);
+          plan_if_imu_stopped(core::stamp_of(*m));
+        },
         kCloudQoS);
     declare_input<msg::Imu>(
-        "imu", [this](const core::MessagePtr<msg::Imu>& m) { sync_->add_secondary(filtered(*m)); },
+        "imu",
+        [this](const core::MessagePtr<msg::Imu>& m) {
+          last_imu_ = filtered(*m);
+          last_imu_arrival_ns_ = clock().now();
+          sync_->add_secondary(last_imu_);
+        },
         kSecondaryQoS);
     declare_timer("stale_check", params_.stale_publish_period_s, [this] { check_stale(); });
   }
@@ -166,11 +185,38 @@ class FlispPlannerComponent : public core::Component {
                                   seconds_since(started), timings);
     }
     timings.insert(timings.end(), plan.timings.begin(), plan.timings.end());
-    const msg::PlannerState state = planner_state_of(plan.status);
+    msg::PlannerState state = planner_state_of(plan.status);
+    if (!imu_outage_.empty()) {
+      if (state == msg::PLANNER_OK) state = msg::PLANNER_DEGRADED;
+      plan.reason = imu_outage_ + (plan.reason.empty() ? "" : "; " + plan.reason);
+    }
     path_out_.publish(make_path(plan, header, specific_force));
     centreline_out_.publish(make_centreline(plan, header, specific_force));
     status_out_.publish(make_status(header, state, plan.reason, seconds_since(started), timings));
     note_state(state, plan.reason);
+  }
+
+  // The IMU has stopped while clouds still come (a cable, a driver): stage 1
+  // needs gravity (eq. 1-3), and for a ground vehicle the gravity filter's last
+  // estimate stays good for a while, so the newest cloud is planned on with it,
+  // DEGRADED and saying so, for up to imu_outage_limit_s. Stopped means both:
+  // no sample has arrived for imu_timeout_s, and the cloud is stamped that long
+  // after the last one (a sample still on its way, or a replay's jump in
+  // stamps, is not an outage). The clouds waiting for an IMU sample are taken
+  // from the pairing; older ones are not planned.
+  void plan_if_imu_stopped(core::TimeNs cloud_stamp) {
+    if (!last_imu_ || sync_->pending() == 0) return;
+    const double silent_s = core::ns_to_seconds(clock().now() - last_imu_arrival_ns_);
+    const double outage_s = core::ns_to_seconds(cloud_stamp - core::stamp_of(*last_imu_));
+    if (silent_s <= params_.imu_timeout_s || outage_s <= params_.imu_timeout_s ||
+        outage_s > params_.imu_outage_limit_s) {
+      return;
+    }
+    const auto clouds = sync_->take_pending();
+    imu_outage_ = core::cat("IMU: no sample for ", outage_s,
+                            " s; roll and pitch from the gravity estimate before it stopped");
+    on_pair(*clouds.back(), *last_imu_);
+    imu_outage_.clear();
   }
 
   // The sample with its specific force replaced by the gravity filter's estimate
@@ -267,6 +313,9 @@ class FlispPlannerComponent : public core::Component {
   core::Output<msg::Path> centreline_out_;
   core::Output<msg::PlannerStatus> status_out_;
   std::shared_ptr<core::NearestStampSync<msg::PointCloud, msg::Imu>> sync_;
+  core::MessagePtr<msg::Imu> last_imu_;  // filtered: specific force = gravity estimate
+  core::TimeNs last_imu_arrival_ns_ = 0;  // clock time it arrived
+  std::string imu_outage_;               // set while planning without the IMU
   std::optional<core::TimeNs> last_pair_ns_;
   std::optional<core::TimeNs> watch_start_ns_;
   std::optional<core::TimeNs> last_cloud_stamp_ns_;
