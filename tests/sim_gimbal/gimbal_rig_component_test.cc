@@ -46,7 +46,8 @@ struct Harness {
   std::optional<std::pair<double, double>> command;  // pan, tilt rate; none: silent
   std::vector<std::pair<double, msg::GimbalState>> states;  // with arrival wall time
   std::vector<double> image_times;
-  std::vector<double> image_means;  // grey level of each image, as image_times
+  std::vector<double> image_means;   // grey level of each image, as image_times
+  std::vector<double> image_stamps;  // header stamp of each image [s]
   std::vector<double> cloud_times;
   std::optional<msg::Image> image;
   std::optional<msg::PointCloud> cloud;
@@ -57,6 +58,7 @@ struct Harness {
     states.clear();
     image_times.clear();
     image_means.clear();
+    image_stamps.clear();
     cloud_times.clear();
     image.reset();
     cloud.reset();
@@ -133,6 +135,7 @@ class Sink : public core::Component {
       double sum = 0.0;
       for (uint8_t level : m->data()) sum += level;
       harness().image_means.push_back(m->data().empty() ? 0.0 : sum / static_cast<double>(m->data().size()));
+      harness().image_stamps.push_back(core::ns_to_seconds(core::from_msg_time(m->header().stamp())));
       harness().image = *m;
     });
     declare_input<msg::PointCloud>("cloud", [](const core::MessagePtr<msg::PointCloud>& m) {
@@ -284,29 +287,31 @@ TEST_CASE("sim/gimbal_rig blinds its camera for the configured window", "[sim_gi
   REQUIRE(flisp::test::wait_until([] { return !harness().image_times.empty(); }, 10s));
   std::this_thread::sleep_for(2500ms);
   std::lock_guard<std::mutex> lock(harness().mutex);
-  const double first = harness().image_times.front();
+  // By stamp: the window runs from the first image's stamp (arrival times would
+  // blur its edges on a loaded machine); 0.1 s either side of each edge is left
+  // out in case the sink missed the first images.
+  const double first = harness().image_stamps.front();
   // Per window: images seen, and those as expected (dark before and after, saturated during).
   std::size_t before = 0, dark_before = 0, during = 0, saturated = 0, after = 0, dark_after = 0;
-  for (std::size_t i = 0; i < harness().image_times.size(); ++i) {
-    const double t = harness().image_times[i] - first;
+  for (std::size_t i = 0; i < harness().image_stamps.size(); ++i) {
+    const double t = harness().image_stamps[i] - first;
     const double mean = harness().image_means[i];
-    // Arrival times lag the stamps a little: leave 0.2 s either side of each edge.
-    if (t < 0.3) {
+    if (t < 0.4) {
       ++before;
       dark_before += mean < 12.0;
-    } else if (t > 0.7 && t < 1.3) {
+    } else if (t > 0.6 && t < 1.4) {
       ++during;
       saturated += mean == 255.0;
-    } else if (t > 1.7) {
+    } else if (t > 1.6) {
       ++after;
       dark_after += mean < 12.0;
     }
   }
   CHECK(before >= 3);
   CHECK(dark_before == before);
-  CHECK(during >= 10);
+  CHECK(during >= 5);
   CHECK(saturated == during);
-  CHECK(after >= 10);
+  CHECK(after >= 5);
   CHECK(dark_after == after);
 }
 

@@ -142,6 +142,7 @@ TEST_CASE("uav/flisp_planner with the UGV odometry: frames that no longer see th
     stamps.push_back(core::seconds_to_ns(100.0 + 0.1 * static_cast<double>(k)));
     // The odometry 10 ms from the cloud's stamp, as sim/ugv's 50 Hz gives it.
     send_frame(frames.back(), stamps.back(), stamps.back() - core::seconds_to_ns(0.01));
+    exchange().send(AwaitAnswer{stamps.back()});
   }
   REQUIRE(run_until_answered(187, stamps));
 
@@ -163,6 +164,7 @@ TEST_CASE("uav/flisp_planner without odometry, or with none near the cloud's sta
   const SimWorld::Frame near = world.scan(56.0, 0.0);
   const std::vector<core::TimeNs> stamps{core::seconds_to_ns(200.0), core::seconds_to_ns(200.1)};
   send_frame(near, stamps[0], std::nullopt);
+  exchange().send(AwaitAnswer{stamps[0]});
   send_frame(near, stamps[1], stamps[1] - core::seconds_to_ns(1.0));  // 1 s old
   REQUIRE(run_until_answered(188, stamps));
 

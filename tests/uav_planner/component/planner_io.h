@@ -26,7 +26,13 @@ namespace flisp::uav::test {
 struct Centreline {
   msg::Path path;
 };
-using Outgoing = std::variant<msg::Odometry, msg::PointCloud, msg::Path, Centreline>;
+// Not a message: the feeder sends nothing more until the planner has answered the
+// frame stamped `stamp` (its inputs keep the latest frame, so frames sent while
+// it is busy on a loaded machine would replace each other).
+struct AwaitAnswer {
+  core::TimeNs stamp;
+};
+using Outgoing = std::variant<msg::Odometry, msg::PointCloud, msg::Path, Centreline, AwaitAnswer>;
 
 struct Exchange {
   std::mutex mutex;
@@ -39,6 +45,9 @@ struct Exchange {
   }
   std::optional<std::pair<msg::Path, msg::PlannerStatus>> result(core::TimeNs stamp) {
     std::lock_guard<std::mutex> lock(mutex);
+    return result_locked(stamp);
+  }
+  std::optional<std::pair<msg::Path, msg::PlannerStatus>> result_locked(core::TimeNs stamp) const {
     std::optional<msg::Path> path;
     for (const msg::Path& p : paths) {
       if (core::stamp_of(p) == stamp) path = p;
@@ -55,7 +64,7 @@ inline Exchange& exchange() {
   return instance;
 }
 
-// Publishes the queued messages in order, one every 5 ms.
+// Publishes the queued messages in order, one every 5 ms, waiting at each AwaitAnswer.
 class UavFeeder : public core::Component {
  public:
   explicit UavFeeder(core::ComponentContext& context) : Component(context) {
@@ -67,9 +76,16 @@ class UavFeeder : public core::Component {
       std::optional<Outgoing> next;
       {
         std::lock_guard<std::mutex> lock(exchange().mutex);
-        if (exchange().outbox.empty()) return;
-        next = std::move(exchange().outbox.front());
-        exchange().outbox.pop_front();
+        auto& outbox = exchange().outbox;
+        while (!outbox.empty()) {
+          const auto* await = std::get_if<AwaitAnswer>(&outbox.front());
+          if (await == nullptr) break;
+          if (!exchange().result_locked(await->stamp)) return;
+          outbox.pop_front();
+        }
+        if (outbox.empty()) return;
+        next = std::move(outbox.front());
+        outbox.pop_front();
       }
       if (auto* odometry = std::get_if<msg::Odometry>(&*next)) {
         odometry_.publish(std::move(*odometry));
@@ -77,8 +93,8 @@ class UavFeeder : public core::Component {
         cloud_.publish(std::move(*cloud));
       } else if (auto* path = std::get_if<msg::Path>(&*next)) {
         path_.publish(std::move(*path));
-      } else {
-        centreline_.publish(std::get<Centreline>(std::move(*next)).path);
+      } else if (auto* centreline = std::get_if<Centreline>(&*next)) {
+        centreline_.publish(std::move(centreline->path));
       }
     });
   }
