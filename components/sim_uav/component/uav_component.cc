@@ -1,6 +1,7 @@
 // sim/uav: the simulated quadrotor (components/sim_uav/uav_model.h) in a world
 // file's tunnel. Velocity setpoints in, ground-truth odometry and collision
 // events out. docs/components/sim_uav.md.
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -22,6 +23,7 @@ struct SimUavParams {
   std::string world;
   bool start_override = false;
   StartPose start;
+  double start_ahead_m = 0.0;
   UavModelParams model;
   double rate_hz = 100.0;
   std::string world_frame = "world";
@@ -40,6 +42,10 @@ struct SimUavParams {
         .range(-7.0, 7.0);
     d.field("start.height_m", start.height_m, "start height above the floor [m]")
         .range(0.0, 100.0);
+    d.field("start.ahead_m", start_ahead_m,
+            "moves the start (the world's or start.*) this far along the centreline in the "
+            "direction it faces: a UAV launched ahead of the UGV, where its gimbal sees it [m]")
+        .range(-100.0, 100.0);
     UavLimits& l = model.limits;
     d.field("limits.horizontal_speed_mps", l.horizontal_speed_mps, "largest horizontal speed [m/s]")
         .range(0.1, 30.0);
@@ -107,7 +113,11 @@ class SimUav : public core::Component {
 
  private:
   WorldPose start_pose() const {
-    return pose_of_start(queries_, params_.start_override ? params_.start : queries_.world().uav_start);
+    StartPose start = params_.start_override ? params_.start : queries_.world().uav_start;
+    const double forward = std::cos(start.heading_rad) >= 0.0 ? 1.0 : -1.0;
+    start.station_m = std::clamp(start.station_m + forward * params_.start_ahead_m, 0.0,
+                                 queries_.world().end_station_m());
+    return pose_of_start(queries_, start);
   }
 
   void on_setpoint(const msg::VelocitySetpoint& m) {
