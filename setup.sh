@@ -16,13 +16,14 @@ PACKAGES=(
   cyclonedds-dev cyclonedds-tools
   libzstd-dev liblz4-dev libbz2-dev zlib1g-dev
   iproute2 procps
-  openssl
+  openssl libssl-dev
 )
 # Only the test suite needs these: independent tools that read what our code
 # writes or write what it reads (tcpdump captures the simulated OS1's UDP
 # packets; ROS's own rosbag writes bags; Node.js runs the npm readers of MCAP
-# pinned in tests/node/package-lock.json).
-TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs nodejs)
+# pinned in tests/node/package-lock.json; Chromium shows the monitor's page to
+# playwright-core).
+TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs nodejs chromium)
 BUILD_DIR=${FLISP_BUILD_DIR:-build}
 JOBS=$(nproc)
 

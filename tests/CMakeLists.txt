@@ -31,6 +31,8 @@ add_subdirectory(ouster_os1)
 add_subdirectory(recording)
 add_subdirectory(recording/replay)
 add_subdirectory(mavlink)
+add_subdirectory(mavlink_bridge)
+add_subdirectory(gimbal_tracker)
 
 # The simulator's tests, one folder per simulator library (tests/sim_*).
 file(GLOB sim_test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim_*)
@@ -39,3 +41,4 @@ foreach(dir ${sim_test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+add_subdirectory(monitor_web)

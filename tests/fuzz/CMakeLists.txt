@@ -52,3 +52,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/ouster_fuzz.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bag_fuzz.cmake)  # ROS bags: bag_fuzz_driver, fuzz_bag_short
 include(${CMAKE_CURRENT_SOURCE_DIR}/mcap_fuzz.cmake)  # the MCAP reader (components/recording)
 include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink_fuzz.cmake)  # the MAVLink 2 parser (components/mavlink)
+include(${CMAKE_CURRENT_SOURCE_DIR}/websocket_fuzz.cmake)  # HTTP requests and WebSocket frames (components/monitor_web)
+include(${CMAKE_CURRENT_SOURCE_DIR}/operator_api_fuzz.cmake)  # the monitor's login and command routes (components/monitor_web)
+include(${CMAKE_CURRENT_SOURCE_DIR}/mavlink_peers_fuzz.cmake)  # the simulated PX4 and the UAV bridge (components/sim_px4, mavlink_bridge)
