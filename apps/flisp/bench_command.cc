@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "apps/flisp/commands.h"
+#include "apps/flisp/compare_bench.h"
 #include "apps/flisp/mission_bench.h"
 #include "apps/flisp/number_option.h"
 #include "apps/flisp/record_bench.h"
@@ -26,6 +27,7 @@ const char* kUsage =
     "       flisp bench uav [--frames N]\n"
     "       flisp bench mission [--world FILE] [--duration S] [--domain N] [--quick]\n"
     "       flisp bench record [--seconds N] [--domain N]\n"
+    "       flisp bench compare [--quick] [--out DIR] ...: FLISP vs grid A* and Informed RRT*; --help\n"
     "benchmarks:\n"
     "  transport   PointCloud latency and throughput, 1 KiB and 1 MiB, at 10 Hz, 20 Hz and\n"
     "              the highest sustainable rate: component to component in one process,\n"
@@ -99,6 +101,7 @@ int bench_command(const Args& args) {
   if (args[0] == "uav") return uav_bench(args);
   if (args[0] == "mission") return mission_bench(args);
   if (args[0] == "record") return record_bench(args);
+  if (args[0] == "compare") return compare_bench(args);
   if (args[0] != "transport") {
     std::cerr << "flisp bench: unknown benchmark '" << args[0] << "'; known: transport, ugv, sim, uav, mission, record\n\n"
               << kUsage;

@@ -22,3 +22,7 @@ add_test(NAME bench_mission_quick COMMAND flisp bench mission --quick --domain 9
 set_tests_properties(bench_mission_quick PROPERTIES TIMEOUT 300 LABELS "bench;mission"
   ENVIRONMENT "FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
   PASS_REGULAR_EXPRESSION "bench mission: complete")
+# `flisp bench compare`: FLISP against grid A* and Informed RRT* on the same simulated frames.
+flisp_library(flisp_compare_bench SOURCES compare_world.cc compare_scenarios.cc compare_run.cc compare_stats.cc compare_report.cc compare_plots.cc compare_output.cc LIBS flisp_bench flisp_ugv_planner flisp_uav_planner flisp_astar_planner flisp_rrt_planner flisp_path_metrics flisp_sim_lidar flisp_sim_world flisp_point_cloud_utils opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(flisp PRIVATE flisp_compare_bench)
+flisp_test(bench_compare_smoke_test SOURCES compare_smoke_test.cc LIBS flisp_test_support flisp_core LABELS bench TIMEOUT 300)
