@@ -1,7 +1,10 @@
 # The closed loop in one process: simulator (clock, UGV, OS1-64, UAV), the
-# FLISP UGV and UAV planners and both trajectory followers. The gimbal rig
-# (sim/gimbal_rig) joins when its tracker exists; nothing here reads it yet,
-# and its camera and Livox would cost a quarter of the simulation's time.
+# FLISP UGV and UAV planners and both trajectory followers. The UAV's position
+# relative to the UGV comes from sim/uav_tracker (ground truth), and the
+# follower's setpoints go straight to sim/uav, so a seeded run repeats bit for
+# bit. The gimbal tracker (tracker/gimbal) and the MAVLink bridge to a simulated
+# PX4 (uav/mavlink_bridge, sim/px4) exist as components, but the mission through
+# them does not pass yet (docs/mission.md, "Known gaps").
 # Run from the repository root (world paths are relative to it):
 #   build/apps/flisp run config/missions/tunnel.yaml --world config/worlds/left_turn.yaml
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3
