@@ -13,8 +13,14 @@ void LockstepBarrier::acknowledge(const std::string& process, uint64_t step, uin
   it->second = Ack{true, step, samples_sent, samples_received};
 }
 
+// More receipts than sends is nothing to wait for: a reader that matched after a
+// sample was written can still get it from the writer's history, counted as a
+// receipt without a send of this run's accounting. Waiting for exactly zero
+// stalled lock-step runs (every tick forced after ack_timeout_s, "in flight"
+// -1, -2, ... in sim_lockstep_determinism_test), so only samples still owed
+// (in_flight() > 0) hold the tick back.
 bool LockstepBarrier::complete(uint64_t step) const {
-  return missing(step).empty() && in_flight() == 0;
+  return missing(step).empty() && in_flight() <= 0;
 }
 
 std::vector<std::string> LockstepBarrier::missing(uint64_t step) const {

@@ -18,7 +18,8 @@ class LockstepBarrier {
   /// Acks from processes not expected are ignored.
   void acknowledge(const std::string& process, uint64_t step, uint64_t samples_sent,
                    uint64_t samples_received);
-  /// True when all processes acknowledged `step` and no sample is in flight.
+  /// True when all processes acknowledged `step` and no sample is owed
+  /// (in_flight() <= 0; more receipts than sends are history deliveries).
   /// complete(0): every process has announced itself (ready for the first tick).
   bool complete(uint64_t step) const;
   /// Processes that have not acknowledged `step` yet, for timeout messages.

@@ -151,4 +151,9 @@ TEST_CASE("the lock-step barrier needs every ack and no sample in flight") {
   CHECK(barrier.samples_received() == 3);
   barrier.acknowledge("stranger", 1, 100, 0);  // not expected: ignored
   CHECK(barrier.complete(1));
+  // A receipt beyond the sends (a history sample to a late reader) holds nothing back.
+  barrier.acknowledge("a", 2, 3, 0);
+  barrier.acknowledge("b", 2, 0, 4);
+  CHECK(barrier.in_flight() == -1);
+  CHECK(barrier.complete(2));
 }
