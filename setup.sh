@@ -23,7 +23,7 @@ PACKAGES=(
 # packets; ROS's own rosbag writes bags; Node.js runs the npm readers of MCAP
 # pinned in tests/node/package-lock.json; Chromium shows the monitor's page to
 # playwright-core).
-TEST_PACKAGES=(tcpdump python3 python3-rosbag python3-sensor-msgs python3-std-msgs nodejs chromium)
+TEST_PACKAGES=(tcpdump iproute2 curl python3 python3-rosbag python3-sensor-msgs python3-std-msgs nodejs chromium)
 BUILD_DIR=${FLISP_BUILD_DIR:-build}
 JOBS=$(nproc)
 

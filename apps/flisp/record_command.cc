@@ -53,6 +53,9 @@ const char* kUsage =
     "  --split-duration S    start a new file every S seconds of messages\n"
     "  --queue-size N        bytes waiting for the writer before messages are dropped (default 512M)\n"
     "  --duration S          stop after S seconds (default: at Ctrl-C / SIGTERM)\n"
+    "  --gap-factor F        a topic silent for F times its usual interval (default 5; 0: never)\n"
+    "                        has a gap, marked in the file (Metadata flisp.gap) when it resumes\n"
+    "  --min-gap S           ... and for at least S seconds (default 0.5)\n"
     "  --deployment FILE     use its DDS domain and transport settings\n"
     "  --identity NAME       with DDS Security: whose certificate to present (default\n"
     "                        $FLISP_SECURITY_IDENTITY, else operator)\n"
@@ -136,6 +139,16 @@ RecordOptions parse(const Args& args) {
       options.recorder.split_duration_ns = static_cast<int64_t>(parse_seconds(arg, value()) * 1e9);
     } else if (arg == "--queue-size") {
       options.recorder.queue_max_bytes = parse_size(arg, value());
+    } else if (arg == "--gap-factor") {
+      const std::string text = value();
+      char* end = nullptr;
+      const double factor = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !(factor >= 0.0) || factor > 1e6) {
+        throw std::invalid_argument(arg + " '" + text + "' must be a number >= 0 (0: no gap marking)");
+      }
+      options.recorder.gaps.factor = factor;
+    } else if (arg == "--min-gap") {
+      options.recorder.gaps.min_gap_ns = static_cast<int64_t>(parse_seconds(arg, value()) * 1e9);
     } else if (arg == "--duration") {
       options.duration_s = parse_seconds(arg, value());
     } else if (parse_dds_target_option(arg, value, options.domain_id, options.transport)) {
@@ -189,6 +202,16 @@ std::string human_bytes(uint64_t bytes) {
 }
 
 // One line: elapsed, size, totals, then received/written/dropped per topic.
+// "gap in 'ugv/path': no message for 5.2 s (usually every 0.10 s); resumed"
+std::string gap_line(const recording::Gap& gap) {
+  std::ostringstream line;
+  line << std::fixed << std::setprecision(1) << "flisp record: gap in '" << gap.topic << "': no message for "
+       << static_cast<double>(gap.first_after_ns - gap.last_before_ns) * 1e-9 << " s (usually every "
+       << std::setprecision(2) << static_cast<double>(gap.usual_interval_ns) * 1e-9 << " s); "
+       << (gap.resumed ? "resumed" : "still silent at the end");
+  return line.str();
+}
+
 std::string status_line(const Recorder& recorder, double elapsed_s) {
   std::ostringstream line;
   uint64_t written = 0, dropped = 0;
@@ -292,6 +315,7 @@ int record(RecordOptions options, const Args& args) {
   const bool tty = ::isatty(STDERR_FILENO) == 1;
   const auto start = std::chrono::steady_clock::now();
   auto next_status = start + std::chrono::seconds(1);
+  std::size_t gaps_reported = 0;
   std::cerr << "flisp record: writing " << recorder.files().front() << " (domain " << options.domain_id << ")\n";
   {
     std::unique_lock<std::mutex> lock(mutex);
@@ -300,6 +324,10 @@ int record(RecordOptions options, const Args& args) {
       session.pick_up_new_topics();
       const auto now = std::chrono::steady_clock::now();
       const double elapsed_s = std::chrono::duration<double>(now - start).count();
+      const auto gaps = recorder.gaps();
+      for (; gaps_reported < gaps.size(); ++gaps_reported) {
+        std::cerr << (tty ? "\r\033[K" : "") << gap_line(gaps[gaps_reported]) << "\n";
+      }
       if (now >= next_status) {
         std::cerr << (tty ? "\r\033[K" : "") << status_line(recorder, elapsed_s) << (tty ? "" : "\n") << std::flush;
         next_status += std::chrono::seconds(1);
@@ -319,6 +347,8 @@ int record(RecordOptions options, const Args& args) {
     std::cerr << "\nflisp record: recording failed: " << error.what() << "\n";
     status = kExitFailure;
   }
+  const auto gaps = recorder.gaps();
+  for (; gaps_reported < gaps.size(); ++gaps_reported) std::cerr << gap_line(gaps[gaps_reported]) << "\n";
   std::cerr << (tty ? "\r\033[K" : "") << status_line(recorder, elapsed_s) << "\n";
   std::cout << "recorded " << recorder.files().size() << " file" << (recorder.files().size() == 1 ? "" : "s") << ":";
   for (const std::string& file : recorder.files()) std::cout << " " << file;
@@ -327,6 +357,7 @@ int record(RecordOptions options, const Args& args) {
     std::cout << "  " << c.topic << ": received " << c.received << ", written " << c.written << ", dropped "
               << c.dropped << "\n";
   }
+  std::cout << "  " << gaps.size() << (gaps.size() == 1 ? " gap" : " gaps") << " marked (flisp.gap metadata)\n";
   return status;
 }
 

@@ -1,12 +1,30 @@
 #include "components/recording/recorder.h"
 
+#include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "components/recording/recorded_channel.h"
 
 namespace flisp::recording {
 
-Recorder::Recorder(RecorderOptions options) : options_(std::move(options)) {
+namespace {
+
+int64_t system_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+std::string seconds_text(int64_t ns) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", static_cast<double>(ns) * 1e-9);
+  return text;
+}
+
+}  // namespace
+
+Recorder::Recorder(RecorderOptions options) : options_(std::move(options)), gap_detector_(options_.gaps) {
+  if (!options_.now_ns) options_.now_ns = system_now_ns;
   open_file();
   thread_ = std::thread([this] { run(); });
 }
@@ -36,6 +54,7 @@ std::size_t Recorder::add_topic(const RecordedTopic& topic, const std::map<std::
   t.channel_metadata = channel_metadata;
   t.counts.topic = topic.topic;
   topics_.push_back(std::move(t));
+  gap_detector_.add_topic(topic.topic);
   wake_.notify_one();
   return topics_.size() - 1;
 }
@@ -68,6 +87,11 @@ std::vector<std::string> Recorder::files() const {
 uint64_t Recorder::bytes_written() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return bytes_written_;
+}
+
+std::vector<Gap> Recorder::gaps() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return gaps_;
 }
 
 std::string Recorder::error() const {
@@ -105,6 +129,14 @@ void Recorder::close_file() {
     recording["file_index"] = std::to_string(files_.size() - 1);
   }
   add_new_channels();
+  if (closing_file_for_good_) {
+    std::vector<Gap> open;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      open = gap_detector_.open_gaps(options_.now_ns());
+    }
+    for (const Gap& gap : open) mark_gap(gap);
+  }
   writer_->add_metadata("flisp.recording", recording);
   writer_->add_metadata("flisp.topic_counts", counts);
   writer_->close();
@@ -147,10 +179,30 @@ void Recorder::write(const Queued& message) {
   writer_->write_message(channel, sequence, static_cast<uint64_t>(message.log_time_ns),
                          static_cast<uint64_t>(message.publish_time_ns), message.data.data(), message.data.size());
   if (file_first_time_ns_ < 0) file_first_time_ns_ = message.log_time_ns;
+  std::optional<Gap> gap;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    Topic& t = topics_[message.topic];
+    ++t.counts.written;
+    ++t.written_in_file;
+    bytes_written_ = earlier_files_bytes_ + writer_->file_bytes();
+    gap = gap_detector_.arrived(message.topic, message.log_time_ns);
+  }
+  if (gap) mark_gap(*gap);
+}
+
+// Written at once (not at the close) so that a recorder killed later keeps it.
+void Recorder::mark_gap(const Gap& gap) {
+  writer_->add_metadata("flisp.gap",
+                        {{"topic", gap.topic},
+                         {"last_before_ns", std::to_string(gap.last_before_ns)},
+                         {"first_after_ns", std::to_string(gap.first_after_ns)},
+                         {"silence_s", seconds_text(gap.first_after_ns - gap.last_before_ns)},
+                         {"usual_interval_s", seconds_text(gap.usual_interval_ns)},
+                         {"expected_missing", std::to_string(gap.expected_missing())},
+                         {"resumed", gap.resumed ? "true" : "false"}});
   std::lock_guard<std::mutex> lock(mutex_);
-  Topic& t = topics_[message.topic];
-  ++t.counts.written;
-  ++t.written_in_file;
+  gaps_.push_back(gap);
   bytes_written_ = earlier_files_bytes_ + writer_->file_bytes();
 }
 
@@ -204,6 +256,7 @@ void Recorder::close() {
     wake_.notify_one();
   }
   if (thread_.joinable()) thread_.join();
+  closing_file_for_good_ = true;
   if (writer_) {
     try {
       close_file();

@@ -1,13 +1,16 @@
 // The recording side of `flisp record`, without DDS: messages pushed from any
 // thread go through a bounded queue (full: the message is dropped and counted,
 // the pusher never waits) to a writer thread that writes MCAP files, split by
-// size or duration, and stores per-topic counts in each file's Metadata.
+// size or duration, and stores per-topic counts in each file's Metadata. A
+// topic whose arrivals stop and resume gets a "flisp.gap" Metadata record
+// (gap_detector.h) as soon as it resumes, and at the close if it is still silent.
 #pragma once
 
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -15,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "components/recording/gap_detector.h"
 #include "components/recording/mcap_writer.h"
 #include "components/recording/message_source.h"
 
@@ -32,6 +36,11 @@ struct RecorderOptions {
   int64_t max_chunk_age_ns = 1'000'000'000;
   /// Stored in each file's "flisp.recording" Metadata (command line, domain, ...).
   std::map<std::string, std::string> metadata;
+  /// When a topic's silence is a gap (factor 0: none are marked).
+  GapOptions gaps;
+  /// The clock of the log times pushed [ns]; at close it dates the gaps still
+  /// open. Default: the system clock, as `flisp record` stamps messages.
+  std::function<int64_t()> now_ns;
 };
 
 struct TopicCounts {
@@ -61,6 +70,8 @@ class Recorder {
   std::vector<std::string> files() const;
   /// Bytes in the files so far (the open chunk not yet included).
   uint64_t bytes_written() const;
+  /// Gaps marked so far, in the order their topics resumed (open ones at close last).
+  std::vector<Gap> gaps() const;
   /// The writer thread's failure (disk full, ...), "" while fine.
   std::string error() const;
 
@@ -86,6 +97,7 @@ class Recorder {
   void write(const Queued& message);  // writer thread
   void add_new_channels();            // writer thread
   void end_old_chunk();               // writer thread
+  void mark_gap(const Gap& gap);      // writer thread
   void open_file();
   void close_file();
   std::string file_name(std::size_t index) const;
@@ -102,10 +114,13 @@ class Recorder {
   std::vector<std::string> files_;
   uint64_t bytes_written_ = 0;
   uint64_t earlier_files_bytes_ = 0;  // of the files already closed
+  GapDetector gap_detector_;
+  std::vector<Gap> gaps_;
   // Writer thread only:
   std::unique_ptr<mcap::McapWriter> writer_;
   std::map<std::size_t, uint16_t> channel_of_topic_;
   int64_t file_first_time_ns_ = -1;
+  bool closing_file_for_good_ = false;  // the last close_file(): open gaps go into it
   std::chrono::steady_clock::time_point chunk_opened_;
   std::thread thread_;
 };

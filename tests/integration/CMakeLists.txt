@@ -14,3 +14,8 @@ target_include_directories(integration_component_swap_test SYSTEM PRIVATE ${PCL_
 # the mission benchmarks on two cores, the clouds reached the tool in bunches and it
 # read 14.7 Hz over its 2.5 s window, so the test runs alone.
 set_tests_properties(integration_two_process_demo_test PROPERTIES RUN_SERIAL TRUE)
+# Two hosts in network namespaces (needs root and `ip netns`, else exits 77: skipped);
+# it reads the recordings it makes. Its processes load both cores: run alone.
+target_link_libraries(integration_two_host_test PRIVATE flisp_recording)
+set_tests_properties(integration_two_host_test PROPERTIES SKIP_RETURN_CODE 77 LABELS "integration;network"
+  TIMEOUT 420 RUN_SERIAL TRUE)

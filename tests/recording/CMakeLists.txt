@@ -1,6 +1,6 @@
 # Tests of components/recording (MCAP writer, reader, recovery, recorder) and of
 # `flisp record` / `flisp info` run as child processes. DDS domains 210-214.
-set(recording_unit_tests mcap_roundtrip_test mcap_independent_test mcap_malformed_test mcap_recover_test recorder_test topic_filter_test)
+set(recording_unit_tests mcap_roundtrip_test mcap_independent_test mcap_malformed_test mcap_recover_test recorder_test topic_filter_test gap_detector_test)
 foreach(test_name ${recording_unit_tests})
   flisp_test(recording_${test_name} SOURCES ${test_name}.cc mcap_test_files.cc independent_check.cc
     LIBS flisp_recording flisp_test_support LABELS recording TIMEOUT 120)
