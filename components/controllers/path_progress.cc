@@ -1,6 +1,7 @@
 #include "components/controllers/path_progress.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace flisp::control {
@@ -37,6 +38,15 @@ double PathProgress::arc_length_of(const Eigen::Vector3d& point) const {
     }
   }
   return best_s;
+}
+
+double PathProgress::heading_at(double arc_m) const {
+  if (!usable()) return 0.0;
+  // The segment whose end is the first vertex beyond arc_m, within the path.
+  const auto beyond = std::upper_bound(arc_.begin() + 1, arc_.end() - 1, arc_m);
+  const std::size_t end = static_cast<std::size_t>(beyond - arc_.begin());
+  const Eigen::Vector2d d = vertices_[end] - vertices_[end - 1];
+  return std::atan2(d.y(), d.x());
 }
 
 }  // namespace flisp::control

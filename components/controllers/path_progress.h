@@ -29,6 +29,10 @@ class PathProgress {
   /// counts. 0 when not usable().
   double arc_length_of(const Eigen::Vector3d& point) const;
 
+  /// Heading [rad, from x towards y] of the polyline's segment at arc length
+  /// `arc_m` (the first or last segment beyond the ends). 0 when not usable().
+  double heading_at(double arc_m) const;
+
  private:
   std::vector<Eigen::Vector2d> vertices_;
   std::vector<double> arc_;  ///< arc length at each vertex

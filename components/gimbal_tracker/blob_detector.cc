@@ -21,8 +21,9 @@ std::optional<Blob> detect_bright_blob(const MonoImageView& image, const BlobDet
   const cv::Mat gray(static_cast<int>(image.height), static_cast<int>(image.width), CV_8U,
                      const_cast<uint8_t*>(image.data), image.step);
   cv::Rect roi(0, 0, gray.cols, gray.rows);
-  if (hint) {  // only the hint's neighbourhood can hold the answer
-    const int r = static_cast<int>(std::ceil(hint->radius_px)) + 2;
+  if (hint) {  // only the hint's neighbourhood can hold the answer, with the plate around its centre
+    const double plate_px = hint->area_px > 0.0 ? std::sqrt(kAreaFactor * hint->area_px) : 0.0;
+    const int r = static_cast<int>(std::ceil(hint->radius_px + plate_px)) + 2;
     roi &= cv::Rect(static_cast<int>(hint->centre_px.x()) - r, static_cast<int>(hint->centre_px.y()) - r,
                     2 * r + 1, 2 * r + 1);
     if (roi.empty()) return std::nullopt;
@@ -35,6 +36,12 @@ std::optional<Blob> detect_bright_blob(const MonoImageView& image, const BlobDet
   std::optional<Blob> best;
   double best_score = std::numeric_limits<double>::infinity();
   for (const auto& contour : contours) {
+    // A bright region cut by the crop's or the image's edge is not a whole
+    // plate: a lit wall, a lamp, or a blinded frame where every pixel is bright.
+    const cv::Rect box = cv::boundingRect(contour);
+    if (box.x == 0 || box.y == 0 || box.x + box.width == roi.width || box.y + box.height == roi.height) {
+      continue;
+    }
     const cv::Moments m = cv::moments(contour);
     // A contour's area misses half of its boundary pixels: count them back.
     const double area = m.m00 + 0.5 * cv::arcLength(contour, true);

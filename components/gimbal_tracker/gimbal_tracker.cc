@@ -53,7 +53,7 @@ void GimbalTracker::advance_to(double t_s) {
   if (filter_time_s_) {
     const double dt = t_s - *filter_time_s_;
     filter_.predict(dt, ugv_yaw_rate_);
-    yaw_.predict(dt, ugv_yaw_rate_);
+    yaw_.predict(dt, uav_yaw_rate_ - ugv_yaw_rate_);
   }
   filter_time_s_ = std::max(t_s, filter_time_s_.value_or(t_s));
 }
@@ -230,7 +230,7 @@ TrackEstimate GimbalTracker::update(double t_s) {
   YawFilter yaw = yaw_;
   const double dt = filter_time_s_ ? t_s - *filter_time_s_ : 0.0;
   predicted.predict(dt, ugv_yaw_rate_);
-  yaw.predict(dt, ugv_yaw_rate_);
+  yaw.predict(dt, uav_yaw_rate_ - ugv_yaw_rate_);
   double sigma = std::numeric_limits<double>::infinity();
   if (predicted.initialised()) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(predicted.position_covariance());
@@ -238,15 +238,16 @@ TrackEstimate GimbalTracker::update(double t_s) {
   }
   const bool was_publishing = state_.publishing();
   state_.update(t_s, sigma);
+  // The yaw filter is kept through a loss: only the marker (the UAV's own id)
+  // measures it, and between fixes it goes on at the UAV's yaw rate with a
+  // growing variance, so a track found again starts with the heading it had.
   if (was_publishing && state_.state() == TrackState::kLost) {
     // Search where the UAV was last believed to be.
     search_centre_ = pointing_at(params_.rig, predicted.position());
     filter_.reset();
-    yaw_ = YawFilter(params_.yaw);
   } else if (!state_.publishing() && filter_.initialised() &&
              state_.time_since_fix(t_s) > params_.track.confirm_window_s) {
     filter_.reset();  // a start that was not confirmed
-    yaw_ = YawFilter(params_.yaw);
     state_.drop();
   }
   e.state = state_.state();

@@ -90,6 +90,10 @@ class GimbalTracker {
 
   /// The UGV's yaw rate [rad/s], from its odometry; used from the next step on.
   void set_ugv_yaw_rate(double yaw_rate) { ugv_yaw_rate_ = yaw_rate; }
+  /// The UAV's own yaw rate [rad/s] from its autopilot (MAVLink ATTITUDE), for
+  /// the yaw between marker fixes; 0 when not known (the UAV assumed to hold
+  /// its heading). Used from the next step on.
+  void set_uav_yaw_rate(double yaw_rate) { uav_yaw_rate_ = yaw_rate; }
 
   /// A camera frame taken at t_s with the head at pan/tilt [rad].
   Measurement add_image(double t_s, const MonoImageView& image, double pan_rad, double tilt_rad);
@@ -125,6 +129,7 @@ class GimbalTracker {
   GimbalPid pid_;
   bool pid_following_ = false;  // the PID's last target: a track (else the search)
   double ugv_yaw_rate_ = 0.0;
+  double uav_yaw_rate_ = 0.0;
   std::optional<double> filter_time_s_;
   double last_measurement_s_ = -1e300;
   uint64_t dropped_ = 0;

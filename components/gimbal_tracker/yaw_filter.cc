@@ -6,9 +6,9 @@
 
 namespace flisp::tracker {
 
-void YawFilter::predict(double dt_s, double ugv_yaw_rate) {
+void YawFilter::predict(double dt_s, double yaw_rate) {
   if (dt_s <= 0.0) return;
-  yaw_ = wrap_angle(yaw_ - ugv_yaw_rate * dt_s);
+  yaw_ = wrap_angle(yaw_ + yaw_rate * dt_s);
   // Unknown stays unknown: the variance of a uniform angle caps it.
   variance_ = std::min(variance_ + params_.yaw_rate_noise * dt_s, M_PI * M_PI);
 }

@@ -1,7 +1,8 @@
 // The UAV's yaw in the UGV's base_link: measured from the marker's pose when
-// the marker is read, held otherwise with a variance that grows with time.
-// The UAV is assumed to hold its heading, so its yaw seen from the turning
-// UGV changes by minus the UGV's yaw rate.
+// the marker is read, predicted otherwise with a variance that grows with
+// time. Seen from the UGV the UAV's yaw changes at the UAV's own yaw rate
+// (from its autopilot) minus the UGV's; without the former the UAV is assumed
+// to hold its heading, which its own follower breaks whenever it turns it.
 #pragma once
 
 #include <cmath>
@@ -17,7 +18,8 @@ class YawFilter {
  public:
   explicit YawFilter(const YawFilterParams& params) : params_(params) {}
 
-  void predict(double dt_s, double ugv_yaw_rate);
+  /// `yaw_rate`: of the UAV's yaw in base_link, the UAV's own minus the UGV's [rad/s].
+  void predict(double dt_s, double yaw_rate);
   /// Returns false when gated out (the first measurement always counts).
   bool update(double yaw_rad, double sigma_rad);
 

@@ -2,9 +2,9 @@
 # FLISP UGV and UAV planners and both trajectory followers. The UAV's position
 # relative to the UGV comes from sim/uav_tracker (ground truth), and the
 # follower's setpoints go straight to sim/uav, so a seeded run repeats bit for
-# bit. The gimbal tracker (tracker/gimbal) and the MAVLink bridge to a simulated
-# PX4 (uav/mavlink_bridge, sim/px4) exist as components, but the mission through
-# them does not pass yet (docs/mission.md, "Known gaps").
+# bit. The same mission through the gimbal tracker (tracker/gimbal) and the
+# MAVLink bridge to a simulated PX4 (uav/mavlink_bridge, sim/px4) is
+# config/missions/tunnel_tracked.yaml (docs/mission.md).
 # Run from the repository root (world paths are relative to it):
 #   build/apps/flisp run config/missions/tunnel.yaml --world config/worlds/left_turn.yaml
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3

@@ -3,6 +3,7 @@
 // vertical legs ignored, points before the start and past the end.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <vector>
 
 #include "components/controllers/path_progress.h"
@@ -56,6 +57,19 @@ TEST_CASE("vertical legs add no progress; a path without horizontal extent measu
   CHECK_FALSE(climb.usable());
   CHECK(climb.arc_length_of({3.0, 1.0, 0.0}) == 0.0);
   CHECK_FALSE(PathProgress({}).usable());
+}
+
+TEST_CASE("the heading at an arc length is its segment's, the end segments beyond the ends",
+          "[path_progress]") {
+  const PathProgress path = bent();
+  CHECK(path.heading_at(3.0) == Approx(0.0).margin(1e-12));
+  CHECK(path.heading_at(12.0) == Approx(M_PI / 2));
+  CHECK(path.heading_at(-4.0) == Approx(0.0).margin(1e-12));  // before the start
+  CHECK(path.heading_at(25.0) == Approx(M_PI / 2));           // past the end
+  // A dive's vertical leg has no horizontal extent: the legs around it count.
+  const PathProgress dive({{0, 0, 5}, {4, 0, 5}, {4, 0, 3}, {4, 4, 3}});
+  CHECK(dive.heading_at(6.0) == Approx(M_PI / 2));
+  CHECK(PathProgress({{1, 1, 3}, {1, 1, 5}}).heading_at(0.0) == 0.0);
 }
 
 }  // namespace

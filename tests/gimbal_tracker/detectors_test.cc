@@ -4,7 +4,9 @@
 // where there is nothing (no UAV, another marker id).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 
 #include "components/gimbal_tracker/blob_detector.h"
@@ -102,6 +104,23 @@ TEST_CASE("the bright blob is the plate: its centroid is the marker's centre", "
                                  BlobHint{scene.marker_pixel() + Eigen::Vector2d(60, 0), 15.0, 0.0}));
   CHECK_FALSE(detect_bright_blob(Scene(15.0, 1.5, 0.5, 7, false).view(), BlobDetectorParams{},
                                  std::nullopt));
+}
+
+TEST_CASE("a blinded frame has no blob, and a near plate is found whole in its crop", "[gimbal_tracker]") {
+  // At 3 m the plate is some 50 px across, more than the hint's radius.
+  const Scene near(3.0, 1.0, 0.0);
+  const double side = sim::CameraIntrinsics{}.fx * 0.2 / near.marker_in_camera().z();
+  const BlobHint hint{near.marker_pixel() + Eigen::Vector2d(3, -2), 14.0, side * side * 1.26};
+  const std::optional<Blob> blob = detect_bright_blob(near.view(), BlobDetectorParams{}, hint);
+  REQUIRE(blob);
+  CHECK((blob->centroid_px - near.marker_pixel()).norm() < 3.0);
+  // A light in the lens: every pixel at 255. Nothing in it is a plate, though
+  // the crop around the prediction is as bright and as big as one.
+  sim::MonoImage blinded = near.image;
+  std::fill(blinded.data.begin(), blinded.data.end(), uint8_t{255});
+  const MonoImageView view{blinded.width, blinded.height, blinded.width, blinded.data.data()};
+  CHECK_FALSE(detect_bright_blob(view, BlobDetectorParams{}, hint));
+  CHECK_FALSE(detect_bright_blob(view, BlobDetectorParams{}, std::nullopt));
 }
 
 }  // namespace

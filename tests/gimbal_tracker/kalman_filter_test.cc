@@ -83,8 +83,10 @@ TEST_CASE("yaw is measured, held with growing variance, and wraps", "[gimbal_tra
   y.predict(2.0, 0.0);
   CHECK(y.variance() == Approx(v + 0.1));
   CHECK_FALSE(y.update(1.5, 0.05));  // far outside the gate
-  y.predict(1.0, 0.2);  // the UGV turns left: the UAV's yaw seen from it goes down
+  y.predict(1.0, -0.2);  // the UGV turns left: the UAV's yaw seen from it goes down
   CHECK(std::abs(std::remainder(y.yaw() - (M_PI - 0.2), 2 * M_PI)) < 0.01);
+  y.predict(2.0, 0.5 - 0.2);  // the UAV turns faster than the UGV: its yaw goes up
+  CHECK(std::abs(std::remainder(y.yaw() - (M_PI + 0.4), 2 * M_PI)) < 0.01);
 }
 
 }  // namespace

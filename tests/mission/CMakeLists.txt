@@ -27,3 +27,19 @@ endforeach()
 flisp_test(mission_processes_test SOURCES mission_processes_test.cc
   LIBS flisp_mission_run LABELS mission sim integration TIMEOUT 1200)
 add_dependencies(mission_processes_test flisp)
+
+# The mission through the gimbal tracker and the MAVLink bridge
+# (config/missions/tunnel_tracked.yaml) on straight, and with the camera
+# blinded: DDS domains 74-75, MAVLink ports 24574-24575. One ctest entry each,
+# so they run in parallel; each is 110 s of simulated time.
+add_executable(mission_tracked_test mission_tracked_test.cc)
+target_include_directories(mission_tracked_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(mission_tracked_test PRIVATE ${FLISP_WARNINGS})
+target_link_libraries(mission_tracked_test PRIVATE flisp_catch_main flisp_mission_run flisp_runtime flisp_msgs Eigen3::Eigen)
+add_dependencies(mission_tracked_test flisp)
+foreach(tag tracked tracked_blind)
+  add_test(NAME mission_${tag} COMMAND mission_tracked_test "[${tag}]")
+  set_tests_properties(mission_${tag} PROPERTIES TIMEOUT 1200
+    LABELS "mission;sim;integration"
+    ENVIRONMENT "FLISP_BUILD_DIR=${PROJECT_BINARY_DIR};FLISP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endforeach()

@@ -1,5 +1,6 @@
 // tracker/gimbal: the UGV's gimbal tracker of the UAV. Camera images, LiDAR
-// clouds, the head's state and the UGV's odometry in; the UAV's pose relative
+// clouds, the head's state, the UGV's odometry and (optionally) the UAV's own
+// state from its autopilot in; the UAV's pose relative
 // to the UGV (what sim/uav_tracker stands in for), the track and the head's
 // rate commands out. A thin adapter around GimbalTracker
 // (components/gimbal_tracker/gimbal_tracker.h); docs/components/gimbal_tracker.md.
@@ -24,6 +25,7 @@
 #include "flisp/msg/gimbal.h"
 #include "flisp/msg/image.h"
 #include "flisp/msg/point_cloud.h"
+#include "flisp/msg/uav_bridge.h"
 #include "flisp/msg/uav_track.h"
 
 namespace flisp::tracker {
@@ -32,6 +34,8 @@ struct GimbalTrackerComponentParams {
   GimbalTrackerParams tracker;
   double rate_hz = 50.0;
   double max_measurement_age_s = 0.5;
+  bool use_uav_state = false;
+  double uav_state_timeout_s = 0.5;
   std::string base_frame = "base_link";
   std::string uav_frame = "uav/base_link";
 
@@ -41,6 +45,14 @@ struct GimbalTrackerComponentParams {
         .range(5.0, 1000.0);
     d.field("max_measurement_age_s", max_measurement_age_s,
             "images and clouds older than this at a tick are dropped [s]")
+        .range(0.01, 5.0);
+    d.field("use_uav_state", use_uav_state,
+            "declare the uav_state input (the UAV's own state from its autopilot, e.g. the "
+            "MAVLink bridge's vehicle_state) and predict the UAV's yaw with its yaw rate; false: "
+            "the UAV is assumed to hold its heading between marker fixes");
+    d.field("uav_state_timeout_s", uav_state_timeout_s,
+            "uav_state's yaw rate is used while its newest sample is younger than this (else the "
+            "UAV is assumed to hold its heading) [s]")
         .range(0.01, 5.0);
     d.field("frames.base", base_frame, "the UGV's body frame (header of the outputs)").non_empty();
     d.field("frames.uav", uav_frame, "the UAV's body frame (child of relative_pose)").non_empty();
@@ -268,6 +280,11 @@ class GimbalTrackerComponent : public core::Component {
     declare_input<msg::Odometry>(
         "ugv_odometry", [this](const core::MessagePtr<msg::Odometry>& m) { odometry_.add(m); },
         kStateQoS);
+    if (params_.use_uav_state) {
+      declare_input<msg::VehicleState>(
+          "uav_state", [this](const core::MessagePtr<msg::VehicleState>& m) { uav_states_.add(m); },
+          kStateQoS);
+    }
     declare_timer("tick", 1.0 / params_.rate_hz, [this] { tick(); });
   }
 
@@ -322,6 +339,7 @@ class GimbalTrackerComponent : public core::Component {
     if (const auto odometry = odometry_.latest_before(p.stamp + 1)) {
       tracker_.set_ugv_yaw_rate(odometry->twist().angular().z());
     }
+    tracker_.set_uav_yaw_rate(uav_yaw_rate(p.stamp));
     const double t = core::ns_to_seconds(p.stamp);
     if (p.image) {
       const msg::Image& image = *p.image;
@@ -368,6 +386,7 @@ class GimbalTrackerComponent : public core::Component {
     if (const auto odometry = odometry_.latest_before(now)) {
       tracker_.set_ugv_yaw_rate(odometry->twist().angular().z());
     }
+    tracker_.set_uav_yaw_rate(uav_yaw_rate(now));
     const TrackEstimate e = tracker_.update(t);
     report(e);
     msg::UavTrack track;
@@ -394,6 +413,17 @@ class GimbalTrackerComponent : public core::Component {
     command.pan_rate(rates.pan_rate);
     command.tilt_rate(rates.tilt_rate);
     command_out_.publish(std::move(command));
+  }
+
+  // The UAV's own yaw rate at `stamp` (its body z rate: it flies level), 0
+  // without a recent uav_state with an attitude.
+  double uav_yaw_rate(core::TimeNs stamp) {
+    const auto s = uav_states_.latest_before(stamp + 1);
+    if (!s || !s->attitude_valid() ||
+        core::ns_to_seconds(stamp - core::stamp_of(*s)) > params_.uav_state_timeout_s) {
+      return 0.0;
+    }
+    return s->angular_velocity().z();
   }
 
   // As sim/uav_tracker's: the UAV in the UGV's base_link, its twist the UAV's
@@ -451,6 +481,7 @@ class GimbalTrackerComponent : public core::Component {
   core::Output<msg::GimbalCommand> command_out_;
   core::StampedHistory<msg::GimbalState> states_{64};
   core::StampedHistory<msg::Odometry> odometry_{64};
+  core::StampedHistory<msg::VehicleState> uav_states_{64};
   std::vector<Pending> pending_;
   std::vector<Eigen::Vector3f> points_;
   std::optional<core::TimeNs> last_command_;

@@ -40,6 +40,7 @@ struct UavFollowerParams {
   double path_timeout_s = 1.0;
   double pose_timeout_s = 0.5;
   double max_stamp_gap_s = 0.2;
+  double max_yaw_sigma_rad = 0.6;
   double min_gap_m = 0.5;
   Mount mount{0.3, 0.0, 1.1, 0.0, 0.0, 0.0};
   double max_speed_mps = 2.0;
@@ -52,6 +53,7 @@ struct UavFollowerParams {
   double trajectory_period_s = 0.5;
   double trajectory_step_s = 0.5;
   std::string uav_pose_reference = "odom";  ///< odom | ugv_base
+  std::string yaw_reference = "flight";     ///< flight | path
   std::string odom_frame = "odom";
   std::string lidar_frame = "os_lidar";
   std::string uav_body_frame = "base_link";
@@ -65,6 +67,10 @@ struct UavFollowerParams {
     d.field("max_stamp_gap_s", max_stamp_gap_s,
             "largest gap between a path's or uav_pose's stamp and the UGV odometry placing it [s]")
         .range(0.001, 5.0);
+    d.field("max_yaw_sigma_rad", max_yaw_sigma_rad,
+            "hold when uav_pose's yaw std. dev. (pose_covariance[35]) is above this: the body-frame "
+            "setpoints are turned by that yaw, so an unknown one could send the UAV anywhere [rad]")
+        .range(0.01, 3.2);
     d.field("uav_pose_reference", uav_pose_reference,
             "odom: uav_pose is the UAV in frames.odom; ugv_base: the UAV relative to the UGV's "
             "base_link (the gimbal tracker), composed with ugv_odometry")
@@ -91,7 +97,12 @@ struct UavFollowerParams {
     d.field("gains.kp", controller.kp, "position error -> velocity [1/s]").range(0.0, 20.0);
     d.field("gains.kd", controller.kd, "velocity error -> velocity").range(0.0, 5.0);
     d.field("gains.kp_yaw", controller.kp_yaw, "yaw error -> yaw rate [1/s]").range(0.0, 20.0);
-    d.field("track_yaw", controller.track_yaw, "turn to the direction of flight (false: keep the yaw)");
+    d.field("track_yaw", controller.track_yaw, "turn to yaw_reference (false: keep the yaw)");
+    d.field("yaw_reference", yaw_reference,
+            "flight: the heading of the trajectory's motion; path: the UAV path's direction at "
+            "the reference, so a UAV that flies back or sideways to its place keeps its rear (the "
+            "gimbal tracker's marker) towards the UGV following it")
+        .one_of({"flight", "path"});
     d.field("sync.enabled", sync_enabled,
             "keep the reference level with the UGV along the path (false: the spline's own timing, "
             "for a UAV flying alone)");
@@ -128,7 +139,8 @@ class UavTrajectoryFollower : public core::Component {
   explicit UavTrajectoryFollower(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<UavFollowerParams>()),
-        relative_to_ugv_(params_.uav_pose_reference == "ugv_base") {
+        relative_to_ugv_(params_.uav_pose_reference == "ugv_base"),
+        yaw_along_path_(params_.yaw_reference == "path") {
     setpoint_out_ = declare_output<msg::VelocitySetpoint>("setpoint");
     trajectory_out_ = declare_output<msg::Path>("trajectory", kPathQoS);
     declare_input<msg::Odometry>(
@@ -161,6 +173,12 @@ class UavTrajectoryFollower : public core::Component {
     const core::TimeNs now = clock().now();
     m.pose = uav_poses_.latest_before(now);
     if (!m.pose) return m;
+    const double yaw_variance = m.pose->pose_covariance()[35];
+    if (!(yaw_variance <= params_.max_yaw_sigma_rad * params_.max_yaw_sigma_rad)) {
+      m.problem = core::cat("yaw unknown (std. dev. ", std::sqrt(yaw_variance),
+                            " rad, max_yaw_sigma_rad ", params_.max_yaw_sigma_rad, ")");
+      return m;
+    }
     Eigen::Isometry3d odom_from_reference = Eigen::Isometry3d::Identity();
     if (relative_to_ugv_) {
       const core::TimeNs stamp = core::stamp_of(*m.pose);
@@ -284,8 +302,12 @@ class UavTrajectoryFollower : public core::Component {
     }
     advance_reference();
     rate_ = sync_rate();
-    const UavCommand command =
-        uav_command(at_rate(trajectory_->sample(tau_), rate_), *measured.state, params_.controller);
+    trajectory::TrajectoryState reference = at_rate(trajectory_->sample(tau_), rate_);
+    if (yaw_along_path_ && progress_.usable()) {
+      reference.yaw_rad = progress_.heading_at(progress_.arc_length_of(reference.position));
+      reference.yaw_rate_rps = 0.0;  // the path's bends are followed by the yaw error alone
+    }
+    const UavCommand command = uav_command(reference, *measured.state, params_.controller);
     // From odom into the UAV's body: right in the world however far odom has
     // drifted from it, since the UAV turns it by its own yaw.
     const Eigen::Vector3d linear = odom_to_body_velocity(command.linear, measured.state->yaw_rad);
@@ -305,6 +327,7 @@ class UavTrajectoryFollower : public core::Component {
 
   UavFollowerParams params_;
   bool relative_to_ugv_;  ///< uav_pose_reference ugv_base
+  bool yaw_along_path_;   ///< yaw_reference path
   core::Output<msg::VelocitySetpoint> setpoint_out_;
   core::Output<msg::Path> trajectory_out_;
   core::StampedHistory<msg::Odometry> ugv_odometry_{256};
