@@ -18,11 +18,12 @@ ComponentHost::ComponentHost(const ComponentSpec& spec, TopicBus& bus, const Pro
       logger_(std::make_unique<ComponentLogger>(process_logger, spec.name)),
       executor_(spec.name,
                 [this, on_failure = std::move(callbacks.on_failure)](const std::string& what) {
+                  const std::string failure = describe_failure(what);
                   {
                     std::lock_guard<std::mutex> lock(failure_mutex_);
-                    failure_ = what;
+                    failure_ = failure;
                   }
-                  on_failure(spec_.name, what);
+                  on_failure(spec_.name, failure);
                 }),
       on_shutdown_(std::move(callbacks.on_shutdown)) {
   const ComponentTypeEntry* entry = ComponentRegistry::find(spec.type);
@@ -77,6 +78,23 @@ ComponentHost::~ComponentHost() {
 }
 
 const Clock& ComponentHost::clock() const { return clock_; }
+
+std::string ComponentHost::describe_failure(const std::string& what) const {
+  const FailedWork& work = executor_.failed_work();
+  std::string handler = "start() or stop()";
+  if (work.kind == FailedWork::kInput) {
+    for (const PortBinding& binding : ports_) {
+      if (binding.is_input && binding.input_index == work.index) {
+        handler = "input '" + binding.port + "' (topic '" + binding.topic + "') handler";
+      }
+    }
+  } else if (work.kind == FailedWork::kTimer) {
+    for (const TimerBinding& timer : timers_) {
+      if (timer.index == work.index) handler = "timer '" + timer.name + "'";
+    }
+  }
+  return handler + " threw " + work.exception_type + ": " + what;
+}
 
 void ComponentHost::check_new_name(const std::string& name, const char* what) {
   if (std::find(names_.begin(), names_.end(), name) != names_.end()) {

@@ -25,7 +25,8 @@ class ComponentHost : public ComponentContext {
  public:
   /// What the host tells its process; both may be called from any thread.
   struct ProcessCallbacks {
-    /// One of the component's handlers threw.
+    /// One of the component's handlers threw; `what` says which and what
+    /// (ComponentHost::describe_failure).
     std::function<void(const std::string& component, const std::string& what)> on_failure;
     /// The component asked to end the process (Component::request_shutdown).
     std::function<void(const std::string& component, const std::string& reason, int exit_status)>
@@ -84,6 +85,8 @@ class ComponentHost : public ComponentContext {
   /// deployment names one (as `flisp check` requires), else ConfigError.
   void check_config_keys() const;
   QoS with_override(const std::string& port, QoS qos) const;
+  /// "input 'cloud' (topic 'os/points') handler threw std::runtime_error: WHAT".
+  std::string describe_failure(const std::string& what) const;
 
   ComponentSpec spec_;
   TopicBus& bus_;

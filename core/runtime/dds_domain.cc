@@ -331,6 +331,10 @@ class Writer : public DdsWriter {
     SerializedSample sample{bytes, 0};
     writer_->write(&sample);
   }
+  bool wait_for_acknowledgments(double timeout_s) override {
+    return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(timeout_s)) ==
+           ReturnCode_t::RETCODE_OK;
+  }
   std::vector<RemoteEndpoint> matched_readers() const override { return matches_.endpoints(); }
   std::size_t matched_reader_count() const override { return matches_.count(); }
   std::size_t matched_peer_reader_count() const override { return matches_.peer_count(); }

@@ -56,6 +56,9 @@ class DdsWriter {
   /// The same with the source timestamp given (lock-step: the simulated time
   /// of the step that published it) instead of the system time.
   virtual void write_at(const void* message, TimeNs source_time_ns) = 0;
+  /// Blocks until every matched reliable reader acknowledged what was written,
+  /// or `timeout_s` passed; false on timeout (a process about to exit).
+  virtual bool wait_for_acknowledgments(double timeout_s) = 0;
   /// Publishes serialized bytes (raw writers only).
   virtual void write_serialized(const std::vector<uint8_t>& bytes) = 0;
   /// Matched readers in other participants (processes).

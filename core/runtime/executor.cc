@@ -3,9 +3,13 @@
 #include <pthread.h>
 #include <time.h>
 
+#include <cxxabi.h>
+
 #include <cassert>
 #include <chrono>
+#include <cstdlib>
 #include <exception>
+#include <typeinfo>
 
 namespace flisp::core::runtime {
 
@@ -86,7 +90,8 @@ void Executor::run_inline(std::unique_lock<std::mutex>& lock, Input& input,
   // this handler returns: one handler at a time, as on the executor thread.
   busy_ = true;
   lock.unlock();
-  run([&input, &message] { input.handler(message); });
+  run([&input, &message] { input.handler(message); }, FailedWork::kInput,
+      static_cast<std::size_t>(&input - inputs_.data()));
   lock.lock();
   busy_ = false;
   // Work posted meanwhile waited for this handler (loop()'s predicate).
@@ -136,7 +141,9 @@ void Executor::loop() {
     Work work = std::move(queue_.front());
     queue_.pop_front();
     std::function<void()> body;
+    FailedWork::Kind kind = FailedWork::kTask;
     if (work.kind == Work::kInput) {
+      kind = FailedWork::kInput;
       Input& input = inputs_[work.index];
       // One work item per pending message: a drop replaces a message in
       // place and queues no new item (post_message).
@@ -145,6 +152,7 @@ void Executor::loop() {
       input.pending.pop_front();
       body = [&input, message = std::move(message)] { input.handler(message); };
     } else if (work.kind == Work::kTimer) {
+      kind = FailedWork::kTimer;
       timers_[work.index].pending = false;
       body = timers_[work.index].handler;
     } else {
@@ -152,7 +160,7 @@ void Executor::loop() {
     }
     busy_ = true;
     lock.unlock();
-    run(body);
+    run(body, kind, work.index);
     lock.lock();
     busy_ = false;
     if (queue_.empty() || failed_) idle_.notify_all();
@@ -160,14 +168,26 @@ void Executor::loop() {
   }
 }
 
-void Executor::run(const std::function<void()>& body) {
+namespace {
+std::string demangled(const char* name) {
+  int status = 0;
+  char* text = abi::__cxa_demangle(name, nullptr, nullptr, &status);
+  std::string out = status == 0 && text != nullptr ? text : name;
+  std::free(text);
+  return out;
+}
+}  // namespace
+
+void Executor::run(const std::function<void()>& body, FailedWork::Kind kind, std::size_t index) {
   const auto start = std::chrono::steady_clock::now();
   try {
     body();
   } catch (const std::exception& error) {
+    failed_work_ = FailedWork{kind, index, demangled(typeid(error).name())};
     failed_ = true;
     on_failure_(error.what());
   } catch (...) {
+    failed_work_ = FailedWork{kind, index, "an exception of unknown type"};
     failed_ = true;
     on_failure_("unknown exception");
   }

@@ -23,10 +23,18 @@ struct InputCounters {
   std::atomic<uint64_t> dropped{0};  ///< discarded by the when-busy policy
 };
 
+/// What threw, once an executor failed: the kind of work, its index (input or
+/// timer, as add_input()/add_timer() returned) and the exception's type.
+struct FailedWork {
+  enum Kind { kInput, kTimer, kTask } kind = kTask;
+  std::size_t index = 0;
+  std::string exception_type;  ///< demangled, e.g. "std::runtime_error"
+};
+
 class Executor {
  public:
-  /// `on_failure` is called (on the executor thread) when a handler throws;
-  /// the executor then stops running handlers.
+  /// `on_failure` is called (on the executor thread) when a handler throws,
+  /// with failed_work() already set; the executor then stops running handlers.
   Executor(std::string name, std::function<void(const std::string& what)> on_failure);
   ~Executor();
   Executor(const Executor&) = delete;
@@ -71,6 +79,8 @@ class Executor {
   uint64_t missed_timer_ticks() const { return missed_timer_ticks_; }
   LatencyStats& handler_latency() { return latency_; }
   bool failed() const { return failed_; }
+  /// Valid once failed(): read it in on_failure, or after failed() is true.
+  const FailedWork& failed_work() const { return failed_work_; }
   /// CPU time used by the executor thread so far [s].
   double thread_cpu_seconds() const;
 
@@ -93,7 +103,7 @@ class Executor {
   };
 
   void loop();
-  void run(const std::function<void()>& body);
+  void run(const std::function<void()>& body, FailedWork::Kind kind, std::size_t index);
   /// post_message()'s inline case; `lock` holds mutex_ on entry and on return.
   void run_inline(std::unique_lock<std::mutex>& lock, Input& input, const ErasedMessage& message);
 
@@ -110,6 +120,7 @@ class Executor {
   bool busy_ = false;  // a handler, timer or task runs (on the executor thread or inline)
   std::atomic<bool> inline_allowed_{true};
   std::atomic<bool> failed_{false};
+  FailedWork failed_work_;  // written once, before failed_ is set
   std::atomic<uint64_t> missed_timer_ticks_{0};
   std::atomic<uint64_t> work_accepted_{0};  // incremented with the queue's mutex held
   LatencyStats latency_;

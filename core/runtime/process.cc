@@ -4,13 +4,16 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
+#include "core/runtime/clock_skew.h"
 #include "core/runtime/component_host.h"
 #include "core/runtime/dds_domain.h"
 #include "core/runtime/process_clock.h"
@@ -30,6 +33,9 @@ constexpr auto kHealthPeriod = std::chrono::seconds(1);
 constexpr auto kLockstepPoll = std::chrono::milliseconds(2);
 // How often a lock-step process announces itself until the first tick.
 constexpr auto kReadyPeriod = std::chrono::milliseconds(100);
+// How long a failing process waits for its last health sample (FAILED) to be
+// acknowledged before it exits.
+constexpr double kFailureReportTimeoutS = 1.0;
 
 const ProcessSpec& find_process_or_throw(const Deployment& deployment, const std::string& name) {
   const ProcessSpec* spec = deployment.find_process(name);
@@ -59,13 +65,15 @@ struct Process::Impl {
   Impl(const Deployment& d, const std::string& process_name)
       : deployment(d),
         spec(find_process_or_throw(d, process_name)),
-        clock(d.clock.mode),
+        clock(d.clock.mode, test_clock_offset_from_environment()),
         logger(spec.host, spec.name, clock),
         dds(d.domain_id, process_transport(d, spec), d.name + "/" + spec.name, participant_info(spec)),
         bus(dds) {}
 
   void build();
   void health_loop();
+  void publish_health(double period_s);
+  void on_health(const ErasedMessage& message, const SampleSource& source);
   void clock_loop();
   void on_tick(const msg::ClockTick& tick);
   void wait_all_idle();
@@ -92,6 +100,10 @@ struct Process::Impl {
   std::unique_ptr<DdsWriter> health_writer;
   std::unique_ptr<DdsWriter> log_writer;
   std::unique_ptr<DdsWriter> ack_writer;
+  // Every process's health, for the clock-skew check (volatile: another
+  // process's history, stamped up to a period ago, would look skewed).
+  std::unique_ptr<DdsReader> health_reader;
+  ClockSkewMonitor clock_skew;
 
   std::mutex mutex;
   std::condition_variable wake;
@@ -100,6 +112,8 @@ struct Process::Impl {
   std::string end_reason;
   bool running = false;
   std::atomic<bool> component_failed{false};
+  bool failure_reported = false;  // the health sample saying FAILED was sent
+  uint32_t health_seq = 0;        // health thread only
   std::deque<msg::ClockTick> ticks;
   std::atomic<uint64_t> acknowledged_step{0};
   std::thread health_thread;
@@ -132,6 +146,10 @@ void Process::Impl::build() {
   log_writer = dds.create_writer(kLogTopic, type_info<msg::LogRecord>(),
                                  {Reliability::kReliable, Durability::kTransientLocal, 100,
                                   WhenBusy::kQueue});
+  health_reader = dds.create_reader(
+      kHealthTopic, type_info<msg::ComponentHealth>(),
+      {Reliability::kReliable, Durability::kVolatile, 16, WhenBusy::kQueue},
+      [this](const ErasedMessage& message, const SampleSource& source) { on_health(message, source); });
   if (deployment.clock.mode != ClockMode::kReal) {
     bus.add_subscriber(deployment.clock.topic, type_info<msg::ClockTick>(),
                        {Reliability::kReliable, Durability::kTransientLocal, 64, WhenBusy::kQueue},
@@ -168,10 +186,43 @@ void Process::Impl::build() {
 }
 
 void Process::Impl::fail(const std::string& component, const std::string& what) {
-  logger.log(component, LogLevel::kFatal, "handler threw: " + what + "; stopping the process");
+  std::string type;
+  for (const ComponentSpec& c : spec.components) {
+    if (c.name == component) type = " (" + c.type + ")";
+  }
+  logger.log(component, LogLevel::kFatal,
+             "component '" + component + "'" + type + " failed: " + what +
+                 "; the process stops with exit status " + std::to_string(kExitComponentFailed) +
+                 " (flisp launch restarts it with all its components)");
   component_failed = true;
   std::lock_guard<std::mutex> lock(mutex);
-  wake.notify_all();
+  wake.notify_all();  // the health loop reports it at once
+}
+
+// Another process's health sample: its source timestamp is that host's clock
+// (publish_health), compared with ours on arrival.
+void Process::Impl::on_health(const ErasedMessage& message, const SampleSource& source) {
+  const auto& health = *std::static_pointer_cast<const msg::ComponentHealth>(message);
+  if (health.pid() == static_cast<uint32_t>(getpid()) && health.process() == spec.name) return;
+  const std::string from = "process '" + health.process() + "' on host '" + health.host() +
+                           "' (pid " + std::to_string(health.pid()) + ")";
+  const std::optional<ClockSkewChange> change =
+      clock_skew.observe(from, source.source_time_ns, clock.system_now());
+  if (!change) return;
+  char skew[32];
+  std::snprintf(skew, sizeof skew, "%.2f s", std::abs(change->skew_s));
+  const std::string direction = change->skew_s > 0 ? "ahead of" : "behind";
+  if (change->skewed) {
+    logger.log("", LogLevel::kWarn,
+               "clock skew: the clock of " + from + " is " + skew + " " + direction +
+                   " this process's (host '" + spec.host + "'), from its health samples' source "
+                   "timestamps; stamps between the two disagree by as much (message ages, "
+                   "timeouts, pairing). Synchronise the hosts' clocks (chrony, PTP)");
+  } else {
+    logger.log("", LogLevel::kInfo,
+               "clock skew: the clock of " + from + " is within " + skew + " of this process's "
+               "again");
+  }
 }
 
 void Process::Impl::end(const std::string& component, const std::string& reason,
@@ -202,25 +253,42 @@ void Process::Impl::end(const std::string& component, const std::string& reason,
 
 void Process::Impl::health_loop() {
   auto last = std::chrono::steady_clock::now();
-  uint32_t seq = 0;
   std::unique_lock<std::mutex> lock(mutex);
   while (running) {
-    wake.wait_for(lock, kHealthPeriod, [this] { return !running; });
+    const bool report_failure = wake.wait_for(lock, kHealthPeriod, [this] {
+      return !running || (component_failed && !failure_reported);
+    }) && running;
     const auto now = std::chrono::steady_clock::now();
     const double period_s = std::chrono::duration<double>(now - last).count();
     last = now;
     lock.unlock();
-    for (auto& component : components) {
-      auto health = std::make_shared<msg::ComponentHealth>();
-      health->header().stamp(to_msg_time(clock.now()));
-      health->header().seq(seq++);
-      health->host(spec.host);
-      health->process(spec.name);
-      health->pid(static_cast<uint32_t>(getpid()));
-      component->fill_health(*health, deployment.transport.shared_memory, period_s);
-      health_writer->write(health.get());
+    publish_health(period_s);
+    // A failure is reported before wait() returns and the process exits: its
+    // FAILED sample (component, what it threw) reaches the monitors first.
+    if (report_failure) {
+      log_writer->wait_for_acknowledgments(kFailureReportTimeoutS);  // the FATAL record
+      health_writer->wait_for_acknowledgments(kFailureReportTimeoutS);
     }
     lock.lock();
+    if (report_failure) {
+      failure_reported = true;
+      wake.notify_all();
+    }
+  }
+}
+
+void Process::Impl::publish_health(double period_s) {
+  for (auto& component : components) {
+    auto health = std::make_shared<msg::ComponentHealth>();
+    health->header().stamp(to_msg_time(clock.now()));
+    health->header().seq(health_seq++);
+    health->host(spec.host);
+    health->process(spec.name);
+    health->pid(static_cast<uint32_t>(getpid()));
+    component->fill_health(*health, deployment.transport.shared_memory, period_s);
+    // This host's clock as the source timestamp in every clock mode (the
+    // clock-skew check of other processes reads it), the test offset included.
+    health_writer->write_at(health.get(), clock.system_now());
   }
 }
 
@@ -328,6 +396,12 @@ void Process::start() {
   impl_->logger.log("", LogLevel::kInfo,
                     "started " + std::to_string(impl_->components.size()) + " component(s) on domain " +
                         std::to_string(impl_->deployment.domain_id));
+  if (impl_->clock.test_offset_ns() != 0) {
+    impl_->logger.log("", LogLevel::kWarn,
+                      std::string("test only: ") + kTestClockOffsetVariable + " shifts this "
+                      "process's system time by " +
+                          std::to_string(ns_to_seconds(impl_->clock.test_offset_ns())) + " s");
+  }
 }
 
 void Process::Impl::stop_threads_and_components() {
@@ -344,6 +418,7 @@ void Process::Impl::delete_dds_entities() {
   // Deleting a reader waits for its listener callbacks in flight; after this no
   // DDS thread calls into a component host.
   bus.disconnect();
+  health_reader.reset();
   health_writer.reset();
   log_writer.reset();
   ack_writer.reset();
@@ -374,10 +449,20 @@ int Process::wait() {
   impl_->wake.wait(lock, [this] {
     return impl_->stop_requested || impl_->component_failed || impl_->end_status.has_value();
   });
-  if (impl_->component_failed) return kExitComponentFailed;
+  if (impl_->component_failed) {
+    // The health loop reports it (at most its ack timeout); bounded in case
+    // the process never started its health loop.
+    impl_->wake.wait_for(lock, std::chrono::duration<double>(2.0 * kFailureReportTimeoutS),
+                         [this] { return impl_->failure_reported || !impl_->running; });
+    return kExitComponentFailed;
+  }
   return impl_->end_status.value_or(0);
 }
 
 uint64_t Process::acknowledged_step() const { return impl_->acknowledged_step; }
+
+std::map<std::string, double> Process::clock_skews() const {
+  return impl_->clock_skew.estimates();
+}
 
 }  // namespace flisp::core::runtime

@@ -10,6 +10,7 @@
 //   process.stop();                             // or a failure
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -42,6 +43,10 @@ class Process {
 
   /// In lock-step mode, the last step acknowledged (tests).
   uint64_t acknowledged_step() const;
+  /// Estimated clock offset of every other process heard from (its clock minus
+  /// ours, s), by "process 'NAME' on host 'HOST' (pid N)"; a skew beyond
+  /// 0.5 s is logged as a warning when it appears (docs/faults.md).
+  std::map<std::string, double> clock_skews() const;
 
  private:
   struct Impl;

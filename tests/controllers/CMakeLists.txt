@@ -5,6 +5,7 @@
 flisp_test(controllers_test
   SOURCES ugv_controller_test.cc uav_controller_test.cc uav_state_in_odom_test.cc
           nearest_stamp_test.cc hold_decision_test.cc path_progress_test.cc progress_sync_test.cc
+          ugv_stop_ramp_test.cc
   LIBS flisp_controllers flisp_sim_ugv flisp_sim_uav flisp_core flisp_msgs LABELS controllers TIMEOUT 60)
 
 # The followers in a framework process with sim/ugv, sim/uav and sim/uav_tracker;

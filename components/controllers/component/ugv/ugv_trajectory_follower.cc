@@ -4,7 +4,8 @@
 // the base_link -> LiDAR mount, and replanned from the state commanded now: a
 // minimum-jerk trajectory (or, with cruise.enabled, a constant-speed cruise).
 // A timer runs the feed-forward PD controller on the odometry and publishes
-// cmd_vel in base_link; it holds when the path says stop or an input is stale.
+// cmd_vel in base_link; it holds when the path says stop or an input is stale,
+// after braking to rest within limits.max_brake_mps2 (ugv_stop_ramp.h).
 // docs/components/trajectory_follower.md.
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "components/controllers/component/follower_messages.h"
 #include "components/controllers/hold_decision.h"
 #include "components/controllers/ugv_pd_controller.h"
+#include "components/controllers/ugv_stop_ramp.h"
 #include "components/trajectory/cruise_trajectory.h"
 #include "components/trajectory/minimum_jerk_trajectory.h"
 #include "components/trajectory/path_ahead.h"
@@ -33,6 +35,7 @@ struct UgvFollowerParams {
   double min_gap_m = 0.5;
   Mount mount{0.3, 0.0, 1.1, 0.0, 0.0, 0.0};
   double max_accel_mps2 = 0.4;
+  double max_brake_mps2 = 1.2;
   UgvControllerParams controller;
   bool cruise = false;
   double cruise_speed_mps = 0.8;
@@ -62,6 +65,10 @@ struct UgvFollowerParams {
     d.field("limits.max_speed_mps", controller.max_speed_mps, "trajectory and command speed limit [m/s]")
         .range(0.01, 20.0);
     d.field("limits.max_accel_mps2", max_accel_mps2, "trajectory acceleration limit [m/s^2]").range(0.01, 20.0);
+    d.field("limits.max_brake_mps2", max_brake_mps2,
+            "deceleration of the stop a hold commands, from the last tracking command to rest "
+            "[m/s^2]")
+        .range(0.01, 20.0);
     d.field("limits.max_yaw_rate_rps", controller.max_yaw_rate_rps, "command yaw-rate limit [rad/s]")
         .range(0.01, 10.0);
     d.field("limits.max_reverse_speed_mps", controller.max_reverse_speed_mps,
@@ -91,7 +98,9 @@ class UgvTrajectoryFollower : public core::Component {
                                       core::WhenBusy::kKeepLatest};
 
   explicit UgvTrajectoryFollower(core::ComponentContext& context)
-      : Component(context), params_(declare_parameters<UgvFollowerParams>()) {
+      : Component(context),
+        params_(declare_parameters<UgvFollowerParams>()),
+        stop_(params_.max_brake_mps2) {
     cmd_out_ = declare_output<msg::VelocitySetpoint>("cmd_vel");
     trajectory_out_ = declare_output<msg::Path>("trajectory", kPathQoS);
     declare_input<msg::Odometry>(
@@ -185,11 +194,20 @@ class UgvTrajectoryFollower : public core::Component {
     const std::string reason = hold_reason(inputs, {params_.path_timeout_s, params_.odometry_timeout_s});
     msg::VelocitySetpoint setpoint;
     setpoint.header().frame_id(params_.base_frame);
-    setpoint.header().stamp(core::to_msg_time(clock().now()));
+    const core::TimeNs now = clock().now();
+    setpoint.header().stamp(core::to_msg_time(now));
     log_hold_change(log(), hold_note_, reason);
     hold_note_ = reason;
     if (!reason.empty()) {
       holding_ = true;
+      // Moving: brake within the limit first (hold false, the reason prefixed
+      // "braking: "), then hold at rest.
+      if (const std::optional<UgvCommand> braking = stop_.brake(core::ns_to_seconds(now))) {
+        setpoint.linear().x(braking->forward_mps);
+        setpoint.angular().z(braking->yaw_rate_rps);
+        setpoint.reason("braking: " + reason);
+        return cmd_out_.publish(std::move(setpoint));
+      }
       setpoint.hold(true);
       setpoint.reason(reason);
       return cmd_out_.publish(std::move(setpoint));
@@ -200,6 +218,7 @@ class UgvTrajectoryFollower : public core::Component {
                          latest_->twist().angular().z()};
     const UgvCommand command =
         ugv_command(trajectory_->sample(age_s(trajectory_start_)), state, params_.controller);
+    stop_.track(command, core::ns_to_seconds(now));
     setpoint.linear().x(command.forward_mps);
     setpoint.angular().z(command.yaw_rate_rps);
     cmd_out_.publish(std::move(setpoint));
@@ -212,6 +231,7 @@ class UgvTrajectoryFollower : public core::Component {
   }
 
   UgvFollowerParams params_;
+  UgvStopRamp stop_;
   core::Output<msg::VelocitySetpoint> cmd_out_;
   core::Output<msg::Path> trajectory_out_;
   core::StampedHistory<msg::Odometry> odometry_{256};
