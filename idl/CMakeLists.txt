@@ -2,4 +2,4 @@
 flisp_idl_library(flisp_msgs IDL_FILES
   header.idl geometry.idl point_cloud.idl imu.idl path.idl velocity.idl
   uav_track.idl gimbal.idl image.idl planner_status.idl health.idl log.idl
-  clock.idl sim.idl operator.idl uav_bridge.idl)
+  clock.idl sim.idl operator.idl uav_bridge.idl detections.idl)

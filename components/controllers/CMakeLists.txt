@@ -6,6 +6,6 @@
 flisp_library(flisp_controllers
   SOURCES ugv_pd_controller.cc uav_pd_controller.cc uav_state_in_odom.cc hold_decision.cc
           ugv_stop_ramp.cc
-          path_progress.cc progress_sync.cc
+          path_progress.cc progress_sync.cc operator_pause.cc
   LIBS flisp_trajectory Eigen3::Eigen)
 add_subdirectory(component)

@@ -10,7 +10,7 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-1 of the WebSocket hands
 # `schema` of advertised channels.
 set(foxglove_protos Vector3 Quaternion Pose PackedElementField PointCloud PosesInFrame
     FrameTransform Log Color Point3 KeyValuePair CubePrimitive LinePrimitive SceneEntity
-    SceneEntityDeletion SceneUpdate)
+    SceneEntityDeletion SceneUpdate TextPrimitive)
 set(proto_dir ${CMAKE_CURRENT_SOURCE_DIR}/proto)
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${gen_dir}/foxglove)
@@ -44,7 +44,7 @@ target_link_libraries(flisp_foxglove_schemas PUBLIC protobuf::libprotobuf)
 flisp_library(flisp_monitor_web
   SOURCES base64.cc websocket_handshake.cc http_request.cc http_response.cc websocket_frame.cc
           websocket_reader.cc send_queue.cc web_server.cc foxglove_protocol.cc foxglove_server.cc
-          json_writer.cc topic_rates.cc password_hash.cc session_store.cc operator_api.cc
+          topic_rates.cc password_hash.cc session_store.cc operator_api.cc
   LIBS flisp_core Threads::Threads)
 target_link_libraries(flisp_monitor_web PRIVATE OpenSSL::Crypto)
 

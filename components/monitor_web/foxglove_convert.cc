@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <stdexcept>
 
 #include "components/monitor_web/point_cloud_downsample.h"
@@ -158,6 +160,77 @@ std::string to_foxglove_uav_track(const msg::UavTrack& track) {
     point->set_z(p.z() + t * v.z());
   }
   set_color(line->mutable_color());
+  return update.SerializeAsString();
+}
+
+const char* detection_kind_name(msg::DetectionKind kind) {
+  switch (kind) {
+    case msg::DETECTION_OBSTACLE: return "obstacle";
+    case msg::DETECTION_PERSON: return "person";
+    case msg::DETECTION_GATE: return "gate";
+  }
+  return "obstacle";
+}
+
+std::string to_foxglove_detections(const msg::Detections& detections) {
+  ::foxglove::SceneUpdate update;
+  ::foxglove::SceneEntityDeletion* deletion = update.add_deletions();
+  set_time(deletion->mutable_timestamp(), detections.header().stamp());
+  deletion->set_type(::foxglove::SceneEntityDeletion::ALL);
+  const std::string source = detections.source();
+  std::size_t index = 0;
+  for (const msg::Detection& d : detections.detections()) {
+    ::foxglove::SceneEntity* entity = update.add_entities();
+    set_time(entity->mutable_timestamp(), detections.header().stamp());
+    entity->set_frame_id(detections.header().frame_id().to_string());
+    entity->set_id(source + "/" + std::to_string(index++));
+    const auto add_metadata = [entity](const std::string& key, const std::string& value) {
+      ::foxglove::KeyValuePair* kv = entity->add_metadata();
+      kv->set_key(key);
+      kv->set_value(value);
+    };
+    const char* kind = detection_kind_name(d.kind());
+    add_metadata("kind", kind);
+    add_metadata("confidence", std::to_string(d.confidence()));
+    add_metadata("points", std::to_string(d.points()));
+    const double r = d.kind() == msg::DETECTION_PERSON ? 0.9 : d.kind() == msg::DETECTION_GATE ? 0.6 : 1.0;
+    const double g = d.kind() == msg::DETECTION_PERSON ? 0.1 : d.kind() == msg::DETECTION_GATE ? 0.3 : 0.55;
+    const double b = d.kind() == msg::DETECTION_PERSON ? 0.1 : d.kind() == msg::DETECTION_GATE ? 1.0 : 0.0;
+    const auto set_pose = [](::foxglove::Pose* out, const msg::Vector3& p, const msg::Quaternion& q) {
+      out->mutable_position()->set_x(p.x());
+      out->mutable_position()->set_y(p.y());
+      out->mutable_position()->set_z(p.z());
+      out->mutable_orientation()->set_x(q.x());
+      out->mutable_orientation()->set_y(q.y());
+      out->mutable_orientation()->set_z(q.z());
+      out->mutable_orientation()->set_w(q.w());
+    };
+    ::foxglove::CubePrimitive* cube = entity->add_cubes();
+    set_pose(cube->mutable_pose(), d.pose().position(), d.pose().orientation());
+    cube->mutable_size()->set_x(d.size().x());
+    cube->mutable_size()->set_y(d.size().y());
+    cube->mutable_size()->set_z(d.size().z());
+    cube->mutable_color()->set_r(r);
+    cube->mutable_color()->set_g(g);
+    cube->mutable_color()->set_b(b);
+    cube->mutable_color()->set_a(0.5);
+    ::foxglove::TextPrimitive* text = entity->add_texts();
+    msg::Vector3 above = d.pose().position();
+    above.z(above.z() + 0.5 * d.size().z() + 0.3);
+    msg::Quaternion identity;
+    identity.w(1.0);
+    set_pose(text->mutable_pose(), above, identity);
+    text->set_billboard(true);
+    text->set_font_size(14);
+    text->set_scale_invariant(true);
+    text->mutable_color()->set_r(1.0);
+    text->mutable_color()->set_g(1.0);
+    text->mutable_color()->set_b(1.0);
+    text->mutable_color()->set_a(1.0);
+    char confidence[16];
+    std::snprintf(confidence, sizeof confidence, "%.2f", d.confidence());
+    text->set_text(std::string(kind) + " " + confidence + ": " + d.label());
+  }
   return update.SerializeAsString();
 }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 
+#include "flisp/msg/detections.h"
 #include "flisp/msg/geometry.h"
 #include "flisp/msg/log.h"
 #include "flisp/msg/path.h"
@@ -40,6 +41,17 @@ std::string to_foxglove_frame_transform(const msg::Odometry& odometry);
 /// "state" and "time_since_measurement_s".
 std::string to_foxglove_uav_track(const msg::UavTrack& track);
 inline constexpr double kMinTrackBoxM = 0.3;
+
+/// foxglove.SceneUpdate replacing the channel's scene: a deletion of every
+/// earlier entity (type ALL, at the message's stamp), then one entity per
+/// detection, id "<source>/<index>", in header.frame_id: a cube with the
+/// detection's pose and size coloured by kind (obstacle orange, person red,
+/// gate violet; alpha 0.5), and a text label above it (billboard, 14 px,
+/// "<kind> <confidence>: <label>"); metadata "kind", "confidence", "points".
+std::string to_foxglove_detections(const msg::Detections& detections);
+
+/// "obstacle", "person", "gate".
+const char* detection_kind_name(msg::DetectionKind kind);
 
 /// foxglove.Log: level mapped, name "host/process/component" (empty parts left out).
 std::string to_foxglove_log(const msg::LogRecord& record);

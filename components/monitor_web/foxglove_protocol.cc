@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "components/monitor_web/json_writer.h"
+#include "components/monitor_web/json_text.h"
 #include "core/json_reader.h"
 
 namespace flisp::monitor_web::foxglove {

@@ -23,6 +23,8 @@ struct HttpRequest {
   std::string version;  ///< "HTTP/1.1" or "HTTP/1.0"
   std::vector<std::pair<std::string, std::string>> headers;  ///< names as sent, values trimmed
   std::string body;
+  /// The client's IPv4 address ("127.0.0.1"), set by the server (not parsed).
+  std::string peer;
 
   /// The value of the first header field of that name (case-insensitive), or nullptr.
   const std::string* header(std::string_view name) const;

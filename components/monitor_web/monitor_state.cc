@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
-#include "components/monitor_web/json_writer.h"
+#include "components/monitor_web/json_text.h"
 #include "components/monitor_web/point_cloud_downsample.h"
 #include "components/point_cloud_utils/point_cloud_fields.h"
 
@@ -72,16 +73,53 @@ double quantile(std::vector<double> values, double q) {
 
 }  // namespace
 
+void MonitorState::place_locked(const std::string& frame, double& x, double& y, double& z, double& yaw) const {
+  if (!ugv_.has_pose || frame.empty() || frame == ugv_.frame) return;
+  const double c = std::cos(ugv_.pose.yaw), s = std::sin(ugv_.pose.yaw);
+  const double wx = ugv_.pose.x + c * x - s * y, wy = ugv_.pose.y + s * x + c * y;
+  x = wx;
+  y = wy;
+  z += ugv_.pose.z;
+  yaw += ugv_.pose.yaw;
+}
+
 void MonitorState::set_path(Vehicle v, const msg::Path& path) {
   std::vector<std::array<double, 3>> points;
   const auto& poses = path.poses();
   const std::size_t stride = (poses.size() + kPathPoints - 1) / kPathPoints;
+  const std::string frame = path.header().frame_id().to_string();
+  std::lock_guard<std::mutex> lock(mutex_);
   for (std::size_t i = 0; i < poses.size(); i += std::max<std::size_t>(stride, 1)) {
     const auto& p = poses[i].pose().position();
-    points.push_back({p.x(), p.y(), p.z()});
+    double x = p.x(), y = p.y(), z = p.z(), yaw = 0;
+    place_locked(frame, x, y, z, yaw);
+    points.push_back({x, y, z});
   }
-  std::lock_guard<std::mutex> lock(mutex_);
   vehicle(v).path = std::move(points);
+}
+
+void MonitorState::set_detections(Vehicle v, const msg::Detections& detections) {
+  static const char* const kKinds[] = {"obstacle", "person", "gate"};
+  const std::string frame = detections.header().frame_id().to_string();
+  std::vector<Shown> shown;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const msg::Detection& d : detections.detections()) {
+    Shown s;
+    const auto kind = static_cast<std::size_t>(d.kind());
+    s.kind = kind < 3 ? kKinds[kind] : "obstacle";
+    s.label = d.label();
+    s.x = d.pose().position().x();
+    s.y = d.pose().position().y();
+    s.z = d.pose().position().z();
+    s.yaw = yaw_of(d.pose().orientation());
+    place_locked(frame, s.x, s.y, s.z, s.yaw);
+    s.length = d.size().x();
+    s.width = d.size().y();
+    s.height = d.size().z();
+    s.confidence = d.confidence();
+    shown.push_back(std::move(s));
+  }
+  (v == Vehicle::kUgv ? ugv_detections_ : uav_detections_) = std::move(shown);
 }
 
 void MonitorState::set_pose(Vehicle v, const msg::Odometry& odometry) {
@@ -215,6 +253,10 @@ std::vector<MonitorState::Alarm> MonitorState::alarms_locked(double steady_s) co
     if (e.health.state() == msg::COMPONENT_FAILED) {
       out.push_back({"component_failed", key + " FAILED: " + e.health.message()});
     }
+    // A process that hangs or died says nothing: its silence is the alarm.
+    if (steady_s - e.received_steady > limits_.link_timeout_s) {
+      out.push_back({"component_silent", key + " silent: no health for " + num(steady_s - e.received_steady) + " s"});
+    }
   }
   return out;
 }
@@ -263,6 +305,19 @@ std::string MonitorState::state_json(double clock_s, double steady_s) const {
                                                  num(progress_.length()) + ",\"fraction\":" +
                                                  num(progress_.length() > 0 ? progress_.station() / progress_.length() : 0) + "}"
                                            : std::string("null"));
+  out += ",\"detections\":[";
+  bool first_detection = true;
+  for (const auto& [source, list] : {std::pair{"ugv", &ugv_detections_}, std::pair{"uav", &uav_detections_}}) {
+    for (const Shown& d : *list) {
+      out += std::string(first_detection ? "" : ",") + "{\"source\":\"" + source + "\",\"kind\":\"" + d.kind +
+             "\",\"label\":" + json_quote(d.label) + ",\"x\":" + num(d.x) + ",\"y\":" + num(d.y) +
+             ",\"z\":" + num(d.z) + ",\"yaw\":" + num(d.yaw) + ",\"length\":" + num(d.length) +
+             ",\"width\":" + num(d.width) + ",\"height\":" + num(d.height) +
+             ",\"confidence\":" + num(d.confidence) + "}";
+      first_detection = false;
+    }
+  }
+  out += "]";
   out += ",\"components\":[";
   bool first = true;
   for (const auto& [key, e] : components_) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "flisp/msg/detections.h"
 #include "flisp/msg/geometry.h"
 #include "flisp/msg/gimbal.h"
 #include "flisp/msg/health.h"
@@ -39,7 +40,12 @@ class MonitorState {
  public:
   explicit MonitorState(AlarmLimits limits) : limits_(std::move(limits)) {}
 
+  /// A path in another (named) frame than the UGV pose's, the planners' LiDAR
+  /// frame, is placed with the latest UGV pose, as the cloud is.
   void set_path(Vehicle vehicle, const msg::Path& path);
+  /// The latest detections of the planner on `vehicle` (each replaces that
+  /// planner's earlier ones), placed as paths are.
+  void set_detections(Vehicle vehicle, const msg::Detections& detections);
   /// The pose, and the driven trajectory (a point each 0.1 m moved, the last 4000).
   void set_pose(Vehicle vehicle, const msg::Odometry& odometry);
   void set_planner_status(const msg::PlannerStatus& status);
@@ -59,7 +65,7 @@ class MonitorState {
   std::string cloud_json() const;
 
   struct Alarm {
-    std::string kind;  ///< planner, track_lost, uav_hold, link_lost, clock_skew, component_failed
+    std::string kind;  ///< planner, track_lost, uav_hold, link_lost, clock_skew, component_failed, component_silent
     std::string text;
   };
   std::vector<Alarm> alarms(double steady_s) const;
@@ -81,7 +87,13 @@ class MonitorState {
     double skew_s = 0;
     std::map<std::string, double> rates;  // per port "in:topic"/"out:topic" [Hz]
   };
+  struct Shown {  // a detection in the world frame
+    std::string kind, label;
+    double x = 0, y = 0, z = 0, yaw = 0, length = 0, width = 0, height = 0, confidence = 0;
+  };
   VehicleState& vehicle(Vehicle v) { return v == Vehicle::kUgv ? ugv_ : uav_; }
+  // Under mutex_: (x, y, z) and yaw in `frame`, in the world frame.
+  void place_locked(const std::string& frame, double& x, double& y, double& z, double& yaw) const;
   std::vector<Alarm> alarms_locked(double steady_s) const;
 
   AlarmLimits limits_;
@@ -101,6 +113,7 @@ class MonitorState {
   msg::TunnelProgress progress_;
   std::map<std::string, ComponentEntry> components_;  // by host/process/component
   std::map<std::string, double> host_seen_steady_;
+  std::vector<Shown> ugv_detections_, uav_detections_;
   std::string cloud_frame_;
   std::vector<float> cloud_xyz_;
 };

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "components/monitor_web/json_writer.h"
+#include "components/monitor_web/json_text.h"
 #include "core/json_reader.h"
 
 namespace flisp::monitor_web {
@@ -98,7 +98,7 @@ HttpResponse OperatorApi::login(const HttpRequest& request) {
   if (!is_json(request)) return error(415, "login: the body must be application/json");
   const double now = clock_();
   double retry_after = 0;
-  if (!throttle_.allowed(now, retry_after)) {
+  if (!throttle_.allowed(request.peer, now, retry_after)) {
     HttpResponse r = error(429, "too many failed logins; try again later");
     r.headers.emplace_back("Retry-After", std::to_string(static_cast<int>(std::ceil(retry_after))));
     return r;
@@ -113,7 +113,7 @@ HttpResponse OperatorApi::login(const HttpRequest& request) {
   }
   if (!valid_user(user)) return error(400, "login: 'user' must be 1-32 letters, digits, '_', '-' or '.'");
   if (!verify_password(options_.password, password)) {
-    throttle_.record_failure(now);
+    throttle_.record_failure(request.peer, now);
     return error(401, "wrong password");
   }
   const std::string id = sessions_.create(user, now);

@@ -34,11 +34,43 @@ const std::string* SessionStore::user_of(const std::string& id, double now) {
   return &it->second.user;
 }
 
-bool LoginThrottle::allowed(double now, double& retry_after_s) {
-  while (!failures_.empty() && failures_.front() <= now - window_s_) failures_.pop_front();
-  if (failures_.size() < max_failures_) return true;
-  retry_after_s = failures_.front() + window_s_ - now;
+void LoginThrottle::forget_outside_window(std::deque<double>& failures, double now) const {
+  while (!failures.empty() && failures.front() <= now - window_s_) failures.pop_front();
+}
+
+bool LoginThrottle::allowed(const std::string& address, double now, double& retry_after_s) {
+  const auto it = failures_.find(address);
+  if (it == failures_.end()) return true;
+  forget_outside_window(it->second, now);
+  if (it->second.empty()) {
+    failures_.erase(it);
+    return true;
+  }
+  if (it->second.size() < max_failures_) return true;
+  retry_after_s = it->second.front() + window_s_ - now;
   return false;
+}
+
+void LoginThrottle::make_room(double now) {
+  for (auto it = failures_.begin(); it != failures_.end();) {
+    forget_outside_window(it->second, now);
+    it = it->second.empty() ? failures_.erase(it) : std::next(it);
+  }
+  if (failures_.size() < max_addresses_) return;
+  auto quietest = failures_.begin();
+  for (auto it = failures_.begin(); it != failures_.end(); ++it) {
+    if (it->second.back() < quietest->second.back()) quietest = it;
+  }
+  failures_.erase(quietest);
+}
+
+void LoginThrottle::record_failure(const std::string& address, double now) {
+  if (max_addresses_ == 0) return;
+  if (failures_.find(address) == failures_.end() && failures_.size() >= max_addresses_) make_room(now);
+  std::deque<double>& failures = failures_[address];
+  failures.push_back(now);
+  // Only the last max_failures_ matter to allowed().
+  while (failures.size() > max_failures_ && max_failures_ > 0) failures.pop_front();
 }
 
 }  // namespace flisp::monitor_web

@@ -1,7 +1,8 @@
 // The monitor's login sessions: random 128-bit ids (OpenSSL RAND_bytes, as 32
 // hex digits) that expire a fixed time after the login, and a limit on failed
-// logins (after `max_failures` within `failure_window_s`, every login is
-// refused until the window has passed, whatever the password). Times are
+// logins per client address (after `max_failures` from one address within
+// `window_s`, that address's logins are refused until the window has passed,
+// whatever the password; other addresses are not affected). Times are
 // seconds of a monotonic clock given by the caller. Not thread-safe: the web
 // server's event-loop thread is its only user.
 #pragma once
@@ -35,15 +36,27 @@ class SessionStore {
 
 class LoginThrottle {
  public:
-  LoginThrottle(std::size_t max_failures, double window_s) : max_failures_(max_failures), window_s_(window_s) {}
-  /// Whether a login attempt may be checked now; when not, `retry_after_s` says when.
-  bool allowed(double now, double& retry_after_s);
-  void record_failure(double now) { failures_.push_back(now); }
+  /// At most `max_addresses` addresses are tracked: a failure from a new one
+  /// when the table is full first forgets the addresses with no failure left in
+  /// the window, then, if none, the address whose latest failure is oldest (so
+  /// a flood from many addresses costs bounded memory and can only make the
+  /// limit forget a quiet address early, never lock anyone out).
+  LoginThrottle(std::size_t max_failures, double window_s, std::size_t max_addresses = 1024)
+      : max_failures_(max_failures), window_s_(window_s), max_addresses_(max_addresses) {}
+  /// Whether a login attempt from `address` may be checked now; when not,
+  /// `retry_after_s` says when.
+  bool allowed(const std::string& address, double now, double& retry_after_s);
+  void record_failure(const std::string& address, double now);
+  std::size_t addresses() const { return failures_.size(); }
 
  private:
+  void forget_outside_window(std::deque<double>& failures, double now) const;
+  void make_room(double now);
+
   std::size_t max_failures_;
   double window_s_;
-  std::deque<double> failures_;
+  std::size_t max_addresses_;
+  std::map<std::string, std::deque<double>> failures_;  // by address, oldest first
 };
 
 }  // namespace flisp::monitor_web

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "components/monitor_web/send_queue.h"
 #include "components/monitor_web/websocket_frame.h"
@@ -22,8 +23,10 @@ namespace flisp::monitor_web {
 using SteadyClock = std::chrono::steady_clock;
 
 struct WebServer::Connection {
-  Connection(int socket, std::size_t queue_bytes) : fd(socket), out(queue_bytes) {}
+  Connection(int socket, std::size_t queue_bytes, std::string address)
+      : fd(socket), peer(std::move(address)), out(queue_bytes) {}
   int fd;
+  std::string peer;  // the client's address, for the routes (HttpRequest::peer)
   // Event-loop thread only.
   std::string in;
   std::unique_ptr<WebSocketReader> reader;  // once upgraded
@@ -161,15 +164,19 @@ void WebServer::remove(ConnectionId id, bool notify) {
 
 void WebServer::accept_connections() {
   for (;;) {
-    const int fd = accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
+    sockaddr_in from{};
+    socklen_t from_size = sizeof from;
+    const int fd = accept4(listen_fd_, reinterpret_cast<sockaddr*>(&from), &from_size, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;  // EAGAIN, or a connection that failed before we took it
+    char address[INET_ADDRSTRLEN] = "";
+    inet_ntop(AF_INET, &from.sin_addr, address, sizeof address);
     std::lock_guard<std::mutex> lock(mutex_);
     if (connections_.size() >= options_.max_connections) {
       ::close(fd);
       ++stats_.connections_refused;
       continue;
     }
-    connections_[next_id_++] = std::make_unique<Connection>(fd, options_.send_queue_bytes);
+    connections_[next_id_++] = std::make_unique<Connection>(fd, options_.send_queue_bytes, address);
     ++stats_.connections_accepted;
   }
 }
@@ -293,7 +300,9 @@ void WebServer::handle_http(ConnectionId id, Connection& c) {
     c.in.erase(0, parsed.consumed);
     bool upgraded = false;
     std::string subprotocol;
-    const HttpResponse response = respond(c, parsed.request, upgraded, subprotocol);
+    HttpRequest request = parsed.request;
+    request.peer = c.peer;
+    const HttpResponse response = respond(c, request, upgraded, subprotocol);
     const bool keep_alive = parsed.request.keep_alive();
     {
       std::lock_guard<std::mutex> lock(mutex_);

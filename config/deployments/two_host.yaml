@@ -68,21 +68,21 @@ processes:
         type: ugv/flisp_planner
         params: {attitude: {tunnel_diameter_m: 13}}
         remap: {cloud: os/points, imu: os/imu, path: ugv/path, centreline: ugv/centreline,
-                status: ugv/status}
+                status: ugv/status, detections: ugv/detections}
       - name: ugv_follower
         type: ugv/trajectory_follower
         params:
           limits: {max_speed_mps: ${speed}}
           cruise: {enabled: true, speed_mps: ${speed}}
         remap: {path: ugv/path, odometry: ugv/odometry, cmd_vel: ugv/cmd_vel,
-                trajectory: ugv/trajectory}
+                trajectory: ugv/trajectory, operator_command: uav/operator}
   - name: uav
     host: ugv
     components:
       - name: uav_planner
         type: uav/flisp_planner
         remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline,
-                odometry: ugv/odometry, path: uav/path, status: uav/status}
+                odometry: ugv/odometry, path: uav/path, status: uav/status, detections: uav/detections}
       - name: uav_follower
         type: uav/trajectory_follower
         params: {uav_pose_reference: ugv_base}

@@ -5,6 +5,9 @@
 # bit. The same mission through the gimbal tracker (tracker/gimbal) and the
 # MAVLink bridge to a simulated PX4 (uav/mavlink_bridge, sim/px4) is
 # config/missions/tunnel_tracked.yaml (docs/mission.md).
+# The operator's page (monitor/web, component `web`) shows the mission live:
+#   build/apps/flisp run config/missions/tunnel.yaml --monitor_port 8765 --monitor_password_file /path/to/monitor_hash
+# then http://127.0.0.1:8765/ ("pause mission" holds the UGV; docs/components/monitor_web.md).
 # Run from the repository root (world paths are relative to it):
 #   build/apps/flisp run config/missions/tunnel.yaml --world config/worlds/left_turn.yaml
 #   build/apps/flisp run config/missions/tunnel.yaml --realtime --speed 0.8 --seed 3
@@ -25,6 +28,9 @@ arguments:
   seed: {default: "1", help: seed of every simulator noise source}
   duration: {default: "0", help: "the monitor ends the mission after this much simulated time, s (0 = never; exit 81)"}
   summary: {default: /tmp/flisp_mission.json, help: "JSON file the mission monitor writes its summary to"}
+  monitor_port: {default: "0", help: "TCP port of the operator's monitor page (0: any free port, logged)"}
+  monitor_port_file: {default: "", help: "file the monitor writes its port to (empty: none)"}
+  monitor_password_file: {default: "", help: "file holding the monitor login's password hash (empty: no login, no commands)"}
 clock: {mode: lockstep, topic: flisp/clock}
 transport:
   interfaces: [127.0.0.1]
@@ -67,11 +73,11 @@ processes:
         type: ugv/flisp_planner
         params: {attitude: {tunnel_diameter_m: 13}}
         remap: {cloud: os/points, imu: os/imu, path: ugv/path, centreline: ugv/centreline,
-                status: ugv/status}
+                status: ugv/status, detections: ugv/detections}
       - name: uav_planner
         type: uav/flisp_planner
         remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline,
-                odometry: ugv/odometry, path: uav/path, status: uav/status}
+                odometry: ugv/odometry, path: uav/path, status: uav/status, detections: uav/detections}
       # -------------------------------------------------------- controllers
       - name: ugv_follower
         type: ugv/trajectory_follower
@@ -79,7 +85,7 @@ processes:
           limits: {max_speed_mps: ${speed}}
           cruise: {enabled: true, speed_mps: ${speed}}
         remap: {path: ugv/path, odometry: ugv/odometry, cmd_vel: ugv/cmd_vel,
-                trajectory: ugv/trajectory}
+                trajectory: ugv/trajectory, operator_command: flisp/operator_command}
       - name: uav_follower
         type: uav/trajectory_follower
         params: {uav_pose_reference: ugv_base}
@@ -99,3 +105,24 @@ processes:
                 ugv_path: ugv/path, uav_path: uav/path, ugv_setpoint: ugv/cmd_vel,
                 uav_setpoint: uav/setpoint, ugv_collision: sim/ugv/collision,
                 uav_collision: sim/uav/collision, health: flisp/health}
+      # ------------------------------------------------- operator's monitor
+      # The ground-station page and Foxglove endpoint (docs/components/monitor_web.md)
+      # at http://127.0.0.1:<port>/ (--monitor_port; 0: a free port, logged and
+      # written to --monitor_port_file). Its commands need the login
+      # (--monitor_password_file: a file holding the pbkdf2-sha256 hash; none: no
+      # commands); "pause mission" holds the UGV follower. Best-effort readers:
+      # it never changes what the mission does (tests/monitor_web/mission_page_test.cc).
+      - name: web
+        type: monitor/web
+        params:
+          http: {port: ${monitor_port}, port_file: "${monitor_port_file}"}
+          topics: ['point_cloud:os/points', 'path:ugv/path', 'path:uav/path', 'odometry:sim/ugv/ground_truth',
+                   'odometry:sim/uav/ground_truth', 'detections:ugv/detections', 'detections:uav/detections',
+                   'log:flisp/log']
+          point_budget: 10000
+          page: {cloud: os/points, ugv_pose: sim/ugv/ground_truth, uav_pose: sim/uav/ground_truth,
+                 ugv_path: ugv/path, uav_path: uav/path, planner_status: ugv/status,
+                 uav_setpoint: uav/setpoint, progress: sim/ugv/progress,
+                 ugv_detections: ugv/detections, uav_detections: uav/detections}
+          auth: {password_hash_file: "${monitor_password_file}"}
+        remap: {operator_command: flisp/operator_command}

@@ -101,12 +101,12 @@ processes:
         type: ugv/flisp_planner
         params: {attitude: {tunnel_diameter_m: 13}}
         remap: {cloud: os/points, imu: os/imu, path: ugv/path, centreline: ugv/centreline,
-                status: ugv/status}
+                status: ugv/status, detections: ugv/detections}
       - name: uav_planner
         type: uav/flisp_planner
         params: {reference: {desired_height_m: 4.5}}
         remap: {ugv_path: ugv/path, cloud: os/points, centreline: ugv/centreline,
-                odometry: ugv/odometry, path: uav/path, status: uav/status}
+                odometry: ugv/odometry, path: uav/path, status: uav/status, detections: uav/detections}
       # -------------------------------------------------------- controllers
       - name: ugv_follower
         type: ugv/trajectory_follower
@@ -114,7 +114,7 @@ processes:
           limits: {max_speed_mps: ${speed}}
           cruise: {enabled: true, speed_mps: ${speed}}
         remap: {path: ugv/path, odometry: ugv/odometry, cmd_vel: ugv/cmd_vel,
-                trajectory: ugv/trajectory}
+                trajectory: ugv/trajectory, operator_command: uav/operator}
       - name: uav_follower
         type: uav/trajectory_follower
         params: {uav_pose_reference: ugv_base, yaw_reference: path, sync: {target_lead_m: 1.8}}

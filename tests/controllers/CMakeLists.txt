@@ -14,3 +14,7 @@ flisp_test(trajectory_follower_component_test
   SOURCES follower_component_test.cc
   LIBS flisp_runtime flisp_test_support flisp_controllers LABELS controllers TIMEOUT 600)
 flisp_link_components(trajectory_follower_component_test)
+
+# The operator's pause of the UGV follower (operator_pause.h).
+flisp_test(operator_pause_test SOURCES operator_pause_test.cc
+  LIBS flisp_controllers LABELS controllers TIMEOUT 60)

@@ -41,3 +41,12 @@ flisp_test(monitor_web_page_test SOURCES page_test.cc
 target_compile_definitions(monitor_web_page_test PRIVATE
   MONITOR_WEB_GCS_PROCESS="$<TARGET_FILE:monitor_web_gcs_process>")
 add_dependencies(monitor_web_page_test monitor_web_gcs_process)
+
+# The page against the simulated mission (check_mission_page.mjs): `flisp run
+# config/missions/tunnel.yaml` with its monitor, and monitor_web_gcs_process as
+# a ground station; domain 134.
+flisp_test(monitor_web_mission_page_test SOURCES mission_page_test.cc
+  LIBS flisp_test_support flisp_monitor_web LABELS monitor_web sim integration TIMEOUT 900)
+target_compile_definitions(monitor_web_mission_page_test PRIVATE
+  MONITOR_WEB_GCS_PROCESS="$<TARGET_FILE:monitor_web_gcs_process>")
+add_dependencies(monitor_web_mission_page_test monitor_web_gcs_process flisp)

@@ -86,15 +86,29 @@ TEST_CASE("sessions: random 128-bit ids that expire; failed logins are limited p
   sessions.create("bob", 11.0);                  // forgets every expired session
   CHECK(sessions.size() == 1);
 
-  LoginThrottle throttle(3, 60.0);
+  LoginThrottle throttle(3, 60.0, 4);
   double retry = 0;
   for (double t : {0.0, 1.0, 2.0}) {
-    CHECK(throttle.allowed(t, retry));
-    throttle.record_failure(t);
+    CHECK(throttle.allowed("10.0.0.1", t, retry));
+    throttle.record_failure("10.0.0.1", t);
   }
-  CHECK_FALSE(throttle.allowed(30.0, retry));
+  CHECK_FALSE(throttle.allowed("10.0.0.1", 30.0, retry));
   CHECK(retry == Approx(30.0));
-  CHECK(throttle.allowed(60.5, retry));  // the first failure left the window
+  CHECK(throttle.allowed("10.0.0.2", 30.0, retry));  // the limit is per address
+  CHECK(throttle.allowed("10.0.0.1", 60.5, retry));  // the first failure left the window
+
+  // The table is bounded: a flood of addresses forgets the quietest one first,
+  // and a fresh failure from a new address always counts.
+  LoginThrottle bounded(2, 60.0, 4);
+  bounded.record_failure("a", 0.0);
+  bounded.record_failure("a", 1.0);
+  for (int i = 0; i < 10; ++i) bounded.record_failure("flood" + std::to_string(i), 2.0 + i);
+  CHECK(bounded.addresses() == 4);
+  CHECK(bounded.allowed("a", 12.0, retry));  // "a" was the quietest: forgotten
+  bounded.record_failure("b", 13.0);
+  bounded.record_failure("b", 14.0);
+  CHECK_FALSE(bounded.allowed("b", 15.0, retry));
+  CHECK(bounded.addresses() == 4);
 }
 
 TEST_CASE("login and commands over HTTP: 401 without a session, accepted with one, sessions expire") {

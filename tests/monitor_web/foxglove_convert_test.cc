@@ -253,6 +253,61 @@ TEST_CASE("a UAV track becomes a foxglove.SceneUpdate: a box of its uncertainty,
   CHECK(out.entities(0).cubes(0).color().r() == 0.9);
 }
 
+TEST_CASE("detections become a foxglove.SceneUpdate replacing the scene: a box and a label each") {
+  msg::Detections in;
+  in.header().frame_id("os_lidar");
+  in.header().stamp().sec(12);
+  in.header().stamp().nanosec(500);
+  in.source("ugv/flisp_planner");
+  for (const msg::DetectionKind kind : {msg::DETECTION_OBSTACLE, msg::DETECTION_GATE}) {
+    msg::Detection d;
+    d.kind(kind);
+    d.label(kind == msg::DETECTION_GATE ? "gate lintel" : "obstacle, 40 points");
+    d.pose().position().x(8.0);
+    d.pose().position().y(-0.5);
+    d.pose().position().z(0.85);
+    d.pose().orientation().z(std::sin(0.1));
+    d.pose().orientation().w(std::cos(0.1));
+    d.size().x(0.6);
+    d.size().y(1.8);
+    d.size().z(1.3);
+    d.confidence(1.0);
+    d.points(40);
+    in.detections().push_back(d);
+  }
+  ::foxglove::SceneUpdate out;
+  REQUIRE(out.ParseFromString(to_foxglove_detections(in)));
+  REQUIRE(out.deletions_size() == 1);
+  CHECK(out.deletions(0).type() == ::foxglove::SceneEntityDeletion::ALL);
+  CHECK(out.deletions(0).timestamp().seconds() == 12);
+  REQUIRE(out.entities_size() == 2);
+  const ::foxglove::SceneEntity& e = out.entities(0);
+  CHECK(e.id() == "ugv/flisp_planner/0");
+  CHECK(out.entities(1).id() == "ugv/flisp_planner/1");
+  CHECK(e.frame_id() == "os_lidar");
+  CHECK(e.timestamp().nanos() == 500);
+  REQUIRE(e.cubes_size() == 1);
+  CHECK(e.cubes(0).pose().position().x() == 8.0);
+  CHECK(e.cubes(0).pose().orientation().z() == Approx(std::sin(0.1)));
+  CHECK(e.cubes(0).size().y() == 1.8);
+  CHECK(e.cubes(0).color().r() == Approx(1.0));   // obstacle: orange
+  CHECK(out.entities(1).cubes(0).color().b() == Approx(1.0));  // gate: violet
+  REQUIRE(e.texts_size() == 1);
+  CHECK(e.texts(0).text() == "obstacle 1.00: obstacle, 40 points");
+  CHECK(e.texts(0).pose().position().z() == Approx(0.85 + 0.65 + 0.3));
+  CHECK(e.texts(0).billboard());
+  CHECK(out.entities(1).texts(0).text() == "gate 1.00: gate lintel");
+  REQUIRE(e.metadata_size() == 3);
+  CHECK(e.metadata(0).key() == "kind");
+  CHECK(e.metadata(0).value() == "obstacle");
+  CHECK(e.metadata(2).value() == "40");
+  // Nothing detected: only the deletion, which clears the previous scene.
+  in.detections().clear();
+  REQUIRE(out.ParseFromString(to_foxglove_detections(in)));
+  CHECK(out.deletions_size() == 1);
+  CHECK(out.entities_size() == 0);
+}
+
 TEST_CASE("log records become foxglove.Log with levels mapped") {
   msg::LogRecord record;
   record.header().stamp(stamp(100, 7));
@@ -293,7 +348,7 @@ TEST_CASE("the embedded FileDescriptorSet holds every schema and its imports") {
   for (const char* name : {"foxglove.PointCloud", "foxglove.PackedElementField", "foxglove.Pose", "foxglove.Vector3",
                            "foxglove.Quaternion", "foxglove.PosesInFrame", "foxglove.FrameTransform", "foxglove.Log",
                            "foxglove.SceneUpdate", "foxglove.SceneEntity", "foxglove.CubePrimitive",
-                           "foxglove.LinePrimitive", "foxglove.SceneEntityDeletion"}) {
+                           "foxglove.LinePrimitive", "foxglove.SceneEntityDeletion", "foxglove.TextPrimitive"}) {
     INFO(name);
     CHECK(messages.count(name) == 1);
   }

@@ -112,12 +112,15 @@ TEST_CASE("alarms: planner stopped, tracking lost, UAV hold, link lost, clock sk
   CHECK(ugv.at("cpu").number == Approx(0.25));
   CHECK(ugv.at("alive").boolean);
   CHECK(j.at("links").elements[0].at("up").boolean);
-  // The UAV's health stops: its link is lost 3 s after its last report.
+  // The UAV's health stops: its link is lost 3 s after its last report, and
+  // its component is silent.
   CHECK(alarm_kinds(s, 103.0).empty());
   const auto lost = s.alarms(103.5);
-  REQUIRE(lost.size() == 1);
+  REQUIRE(lost.size() == 2);
   CHECK(lost[0].kind == "link_lost");
   CHECK_THAT(lost[0].text, Catch::Contains("link to uav lost"));
+  CHECK(lost[1].kind == "component_silent");
+  CHECK_THAT(lost[1].text, Catch::Contains("uav/") && Catch::Contains("silent: no health for 3.500 s"));
   CHECK_FALSE(state_of(s, 51.1, 103.5).at("links").elements[1].at("up").boolean);
   s.set_health(health("uav", 53.0, 0), 53.0, 103.6);
 
@@ -163,6 +166,62 @@ TEST_CASE("alarms: planner stopped, tracking lost, UAV hold, link lost, clock sk
   REQUIRE(skew.size() == 1);
   CHECK(skew[0].kind == "clock_skew");
   CHECK_THAT(skew[0].text, Catch::Contains("ugv/ugv_main/planner"));
+}
+
+TEST_CASE("paths and detections in the LiDAR frame are placed with the UGV's pose") {
+  MonitorState s(AlarmLimits{});
+  msg::Odometry odom;
+  odom.header().frame_id("world");
+  odom.pose().position().x(10.0);
+  odom.pose().position().y(5.0);
+  odom.pose().orientation().z(std::sin(M_PI / 4));  // yaw 90 degrees: the LiDAR's x is the world's y
+  odom.pose().orientation().w(std::cos(M_PI / 4));
+  s.set_pose(Vehicle::kUgv, odom);
+  msg::Path path;
+  path.header().frame_id("os_lidar");
+  msg::PoseStamped p;
+  p.pose().position().x(1.0);
+  path.poses().push_back(p);
+  s.set_path(Vehicle::kUgv, path);
+  msg::Detections detections;
+  detections.header().frame_id("os_lidar");
+  msg::Detection d;
+  d.kind(msg::DETECTION_GATE);
+  d.label("gate lintel");
+  d.pose().position().x(2.0);
+  d.pose().position().z(4.0);
+  d.pose().orientation().w(1.0);
+  d.size().x(0.5);
+  d.size().y(6.0);
+  d.size().z(0.4);
+  d.confidence(1.0);
+  detections.detections().push_back(d);
+  s.set_detections(Vehicle::kUav, detections);
+  d.kind(msg::DETECTION_OBSTACLE);
+  msg::Detections in_world;  // already in the world frame: kept as it is
+  in_world.header().frame_id("world");
+  in_world.detections().push_back(d);
+  s.set_detections(Vehicle::kUgv, in_world);
+  const core::JsonNode j = state_of(s, 0, 0);
+  REQUIRE(j.at("ugv.path").elements.size() == 1);
+  CHECK(j.at("ugv.path").elements[0].elements[0].number == Approx(10.0).margin(1e-3));
+  CHECK(j.at("ugv.path").elements[0].elements[1].number == Approx(6.0).margin(1e-3));
+  const auto& shown = j.at("detections").elements;
+  REQUIRE(shown.size() == 2);
+  CHECK(shown[0].at("source").text == "ugv");
+  CHECK(shown[0].at("kind").text == "obstacle");
+  CHECK(shown[0].at("x").number == Approx(2.0));
+  CHECK(shown[1].at("source").text == "uav");
+  CHECK(shown[1].at("kind").text == "gate");
+  CHECK(shown[1].at("label").text == "gate lintel");
+  CHECK(shown[1].at("x").number == Approx(10.0).margin(1e-3));
+  CHECK(shown[1].at("y").number == Approx(7.0).margin(1e-3));
+  CHECK(shown[1].at("z").number == Approx(4.0).margin(1e-3));
+  CHECK(shown[1].at("yaw").number == Approx(M_PI / 2).margin(1e-3));
+  CHECK(shown[1].at("width").number == Approx(6.0));
+  // A newer message of a planner replaces its detections.
+  s.set_detections(Vehicle::kUav, msg::Detections{});
+  CHECK(state_of(s, 0, 0).at("detections").elements.size() == 1);
 }
 
 TEST_CASE("the cloud is downsampled and placed with the UGV's pose when in its own frame") {

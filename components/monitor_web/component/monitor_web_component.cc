@@ -8,10 +8,14 @@
 // latest values in a MonitorState. The web server's thread answers HTTP (the
 // page, /api/state, /api/cloud, /api/health, /api/topics, the login and
 // /api/command) and the Foxglove WebSocket on the same port; an accepted
-// command is published as an OperatorCommand on output operator_command.
+// command is queued there and published as an OperatorCommand on output
+// operator_command by the component's timer "commands": outputs are written
+// from the component's own executor, so that in lock-step a command goes out
+// at a step's time and is counted like any other sample.
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -21,7 +25,7 @@
 #include "components/monitor_web/component/monitor_web_params.h"
 #include "components/monitor_web/foxglove_convert.h"
 #include "components/monitor_web/foxglove_server.h"
-#include "components/monitor_web/json_writer.h"
+#include "components/monitor_web/json_text.h"
 #include "components/monitor_web/monitor_state.h"
 #include "components/monitor_web/operator_api.h"
 #include "components/monitor_web/web_assets.h"
@@ -75,6 +79,7 @@ const char* schema_name(TopicKind kind) {
     case TopicKind::kOdometry: return "foxglove.FrameTransform";
     case TopicKind::kUavTrack: return "foxglove.SceneUpdate";
     case TopicKind::kLog: return "foxglove.Log";
+    case TopicKind::kDetections: return "foxglove.SceneUpdate";
   }
   return "";
 }
@@ -96,6 +101,7 @@ class MonitorWeb : public core::Component {
   explicit MonitorWeb(core::ComponentContext& context)
       : Component(context),
         params_(declare_parameters<MonitorWebParams>()),
+        password_hash_(params_.load_password_hash()),
         server_(server_options(params_)),
         foxglove_(server_, "FLISP monitor"),
         state_(alarm_limits(params_)),
@@ -126,6 +132,7 @@ class MonitorWeb : public core::Component {
     server_.add_route("/api/cloud", [this](const HttpRequest&) { return json(state_.cloud_json()); });
     for (const WebAsset& asset : web_assets()) server_.add_asset(asset.path, asset.content_type, asset.body);
     add_operator_routes();
+    declare_timer("commands", params_.command_period_s, [this] { publish_commands(); });
   }
 
   void start() override {
@@ -138,7 +145,7 @@ class MonitorWeb : public core::Component {
       std::ofstream(params_.port_file) << server_.port() << "\n";
     }
     log().info("serving http://" + params_.bind + ":" + std::to_string(server_.port()) +
-               "/ (the page; login " + (params_.password_hash.empty() ? "off" : "on") + "), /api/health and /api/topics; Foxglove WebSocket (" + foxglove::kSubprotocol + ") at ws://" +
+               "/ (the page; login " + (password_hash_.empty() ? "off" : "on") + "), /api/health and /api/topics; Foxglove WebSocket (" + foxglove::kSubprotocol + ") at ws://" +
                params_.bind + ":" + std::to_string(server_.port()) + "/ with " + std::to_string(topics_.size()) +
                " channels");
   }
@@ -187,6 +194,9 @@ class MonitorWeb : public core::Component {
       case TopicKind::kLog:
         declare_input_of<msg::LogRecord>(spec, channel, kLogQoS, to_foxglove_log);
         break;
+      case TopicKind::kDetections:
+        declare_input_of<msg::Detections>(spec, channel, kMonitorQoS, to_foxglove_detections);
+        break;
     }
   }
 
@@ -206,6 +216,7 @@ class MonitorWeb : public core::Component {
     else if (role == "uav_setpoint") declare_page_input_of<msg::VelocitySetpoint>(topic, kMonitorQoS);
     else if (role == "progress") declare_page_input_of<msg::TunnelProgress>(topic, kMonitorQoS);
     else if (role == "health") declare_page_input_of<msg::ComponentHealth>(topic, kHealthQoS);
+    else if (role == "ugv_detections" || role == "uav_detections") declare_page_input_of<msg::Detections>(topic, kMonitorQoS);
   }
 
   // One update per role the topic has (validate() made their types agree).
@@ -228,6 +239,10 @@ class MonitorWeb : public core::Component {
   void page_update(const std::string& topic, const msg::UavTrack& m) {
     if (topic == params_.page.uav_track) state_.set_track(m);
   }
+  void page_update(const std::string& topic, const msg::Detections& m) {
+    if (topic == params_.page.ugv_detections) state_.set_detections(Vehicle::kUgv, m);
+    if (topic == params_.page.uav_detections) state_.set_detections(Vehicle::kUav, m);
+  }
   void page_update(const std::string&, const msg::LogRecord&) {}
   void page_update(const std::string&, const msg::PlannerStatus& m) { state_.set_planner_status(m); }
   void page_update(const std::string&, const msg::GimbalState& m) { state_.set_gimbal(m); }
@@ -238,7 +253,7 @@ class MonitorWeb : public core::Component {
   }
 
   void add_operator_routes() {
-    if (params_.password_hash.empty()) {
+    if (password_hash_.empty()) {
       const auto no_login = [](const HttpRequest&) {
         HttpResponse r;
         r.status = 503;
@@ -251,15 +266,31 @@ class MonitorWeb : public core::Component {
       return;
     }
     OperatorApiOptions options;
-    options.password = parse_password_hash(params_.password_hash);
+    options.password = parse_password_hash(password_hash_);
     options.session_s = params_.session_s;
     options.max_failed_logins = params_.max_failed_logins;
     options.failed_login_window_s = params_.failed_login_window_s;
-    operator_api_ = std::make_unique<OperatorApi>(options, [this](const OperatorOrder& order) { send(order); });
+    operator_api_ = std::make_unique<OperatorApi>(options, [this](const OperatorOrder& order) { queue(order); });
     server_.add_post_route("/api/login", [this](const HttpRequest& r) { return operator_api_->login(r); });
     server_.add_post_route("/api/logout", [this](const HttpRequest& r) { return operator_api_->logout(r); });
     server_.add_post_route("/api/command", [this](const HttpRequest& r) { return operator_api_->command(r); });
     server_.add_route("/api/session", [this](const HttpRequest& r) { return operator_api_->session(r); });
+  }
+
+  // The web server's thread: the order waits for publish_commands().
+  void queue(const OperatorOrder& order) {
+    std::lock_guard<std::mutex> lock(orders_mutex_);
+    orders_.push_back(order);
+  }
+
+  // Timer "commands", on the component's executor.
+  void publish_commands() {
+    std::vector<OperatorOrder> orders;
+    {
+      std::lock_guard<std::mutex> lock(orders_mutex_);
+      orders.swap(orders_);
+    }
+    for (const OperatorOrder& order : orders) send(order);
   }
 
   void send(const OperatorOrder& order) {
@@ -317,6 +348,7 @@ class MonitorWeb : public core::Component {
   }
 
   MonitorWebParams params_;
+  std::string password_hash_;  // auth.password_hash, or read from auth.password_hash_file
   WebServer server_;
   foxglove::FoxgloveServer foxglove_;
   std::vector<Offered> topics_;
@@ -324,6 +356,8 @@ class MonitorWeb : public core::Component {
   MonitorState state_;
   core::Output<msg::OperatorCommand> command_out_;
   std::unique_ptr<OperatorApi> operator_api_;  // null without auth.password_hash
+  std::mutex orders_mutex_;
+  std::vector<OperatorOrder> orders_;  // accepted, not yet published (under orders_mutex_)
   std::set<std::string> warned_;  // topics whose conversion failed once (executor thread only)
 };
 

@@ -8,6 +8,7 @@ const COLOURS = {
   ugv: '#ffdc00', ugvPath: '#00c8ff', ugvTrajectory: '#2f6fb0', uav: '#ff3c3c', uavPath: '#ff00c8',
   uavTrajectory: '#8a2f6a', cloud: '#7a8590', track: { TRACKING: '#3cff78', COASTING: '#ffb000', LOST: '#ff2020',
   SEARCHING: '#909090' }, gimbal: '#ffffff', grid: '#1f262d',
+  detection: { obstacle: '#ff8c00', person: '#b4ff00', gate: '#9b5cff' },
 };
 
 let state = null;
@@ -50,6 +51,12 @@ async function pollCloud() {
   } catch (e) { /* the state poll reports the monitor unreachable */ } finally { cloudInFlight = false; }
 }
 
+// A detection's box footprint (its four corners, world x-y) and its 3D corners.
+function detectionCorners(d) {
+  const c = Math.cos(d.yaw), s = Math.sin(d.yaw), hl = d.length / 2, hw = d.width / 2;
+  return [[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]].map(([a, b]) => [d.x + c * a - s * b, d.y + s * a + c * b]);
+}
+
 function vehiclePoints(v) {
   const pts = v.path.map((p) => [p[0], p[1]]).concat(v.trajectory);
   if (v.pose) pts.push([v.pose.x, v.pose.y]);
@@ -59,6 +66,7 @@ function vehiclePoints(v) {
 function fitTopDown(c) {
   let pts = vehiclePoints(state.ugv).concat(vehiclePoints(state.uav));
   for (let i = 0; i < cloud.length; i += 30) pts.push([cloud[i], cloud[i + 1]]);
+  for (const d of state.detections || []) pts.push([d.x, d.y]);
   if (pts.length === 0) pts = [[0, 0]];
   const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
   const minX = Math.min(...xs), maxX = Math.max(...xs), minY = Math.min(...ys), maxY = Math.max(...ys);
@@ -95,10 +103,27 @@ function drawTopDown() {
   const px = (p) => t.toPixel(p[0], p[1]);
   ctx.fillStyle = COLOURS.cloud;
   for (let i = 0; i < cloud.length; i += 3) { const [u, v] = t.toPixel(cloud[i], cloud[i + 1]); ctx.fillRect(u, v, 1.5, 1.5); }
-  polyline(ctx, state.ugv.trajectory, px, COLOURS.ugvTrajectory, 2);
+  const drawn = { ugvPath: state.ugv.path.map(px), uavPath: state.uav.path.map(px), detections: [] };
+  for (const d of state.detections || []) {  // filled footprints under the paths, outlined so a thin one still shows
+    const corners = detectionCorners(d).map(px), colour = COLOURS.detection[d.kind] || COLOURS.detection.obstacle;
+    ctx.fillStyle = colour;
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = 3;
+    ctx.beginPath();
+    corners.forEach(([u, v], i) => (i ? ctx.lineTo(u, v) : ctx.moveTo(u, v)));
+    ctx.closePath();
+    ctx.fill();
+    ctx.stroke();
+    const [u, v] = px([d.x, d.y]);
+    ctx.fillText(d.kind, u + 8, v - 8);
+    drawn.detections.push({ kind: d.kind, centre: [u, v] });
+  }
+  // The UAV flies over the UGV's path: its path and marker go under the UGV's,
+  // wider, so that both show where they coincide.
   polyline(ctx, state.uav.trajectory, px, COLOURS.uavTrajectory, 2);
-  polyline(ctx, state.ugv.path, px, COLOURS.ugvPath, 4);
-  polyline(ctx, state.uav.path, px, COLOURS.uavPath, 4);
+  polyline(ctx, state.ugv.trajectory, px, COLOURS.ugvTrajectory, 2);
+  polyline(ctx, state.uav.path, px, COLOURS.uavPath, 8);
+  polyline(ctx, state.ugv.path, px, COLOURS.ugvPath, 3);
   const ugv = state.ugv.pose;
   if (ugv && state.gimbal) {  // the gimbal's direction: pan is relative to the UGV's heading
     const [u, v] = t.toPixel(ugv.x, ugv.y), a = ugv.yaw + state.gimbal.pan;
@@ -111,11 +136,10 @@ function drawTopDown() {
     ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(u, v, 12, 0, 2 * Math.PI); ctx.stroke();
   }
-  const drawn = { ugvPath: state.ugv.path.map(px), uavPath: state.uav.path.map(px) };
-  for (const [name, v, colour] of [['ugv', state.ugv, COLOURS.ugv], ['uav', state.uav, COLOURS.uav]]) {
+  for (const [name, v, colour, size] of [['uav', state.uav, COLOURS.uav, 18], ['ugv', state.ugv, COLOURS.ugv, 10]]) {
     if (!v.pose) continue;
     const [u, w] = t.toPixel(v.pose.x, v.pose.y);
-    vehicleMarker(ctx, u, w, v.pose.yaw, colour, 12);
+    vehicleMarker(ctx, u, w, v.pose.yaw, colour, size);
     drawn[name] = [u, w];
   }
   window.flispDrawn = drawn;  // where things went, for the browser test's pixel checks
@@ -165,6 +189,14 @@ function drawView3d() {
   };
   line3(state.ugv.path, COLOURS.ugvPath, 3);
   line3(state.uav.path, COLOURS.uavPath, 3);
+  for (const d of state.detections || []) {  // wireframe boxes: bottom, top and the uprights
+    const colour = COLOURS.detection[d.kind] || COLOURS.detection.obstacle, corners = detectionCorners(d);
+    const z0 = d.z - d.height / 2, z1 = d.z + d.height / 2;
+    const ring = (z) => corners.concat([corners[0]]).map(([x, y]) => [x, y, z]);
+    line3(ring(z0), colour, 2);
+    line3(ring(z1), colour, 2);
+    for (const [x, y] of corners) line3([[x, y, z0], [x, y, z1]], colour, 2);
+  }
   for (const [v, colour] of [[state.ugv, COLOURS.ugv], [state.uav, COLOURS.uav]]) {
     if (!v.pose) continue;
     const p = project(v.pose.x, v.pose.y, v.pose.z);
@@ -220,6 +252,7 @@ function renderPanels() {
   if (state.track) parts.push(`track ${state.track.state} (${state.track.time_since_measurement_s.toFixed(1)} s since a fix)`);
   if (state.gimbal) parts.push(`gimbal pan ${(state.gimbal.pan * 180 / Math.PI).toFixed(0)}°, tilt ${(state.gimbal.tilt * 180 / Math.PI).toFixed(0)}°`);
   if (state.uav_hold) parts.push(state.uav_hold.hold ? 'UAV holding' : 'UAV flying');
+  for (const d of state.detections || []) parts.push(`${d.source} ${d.kind}: ${d.label}`);
   text($('vehicle-state'), parts.join(' · '));
   const links = $('links');
   links.replaceChildren(...state.links.map((l) => {

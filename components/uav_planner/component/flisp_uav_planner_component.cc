@@ -21,6 +21,7 @@
 #include "components/uav_planner/component/centreline_wait.h"
 #include "components/uav_planner/component/lidar_in_odom.h"
 #include "components/uav_planner/component/once_notes.h"
+#include "components/uav_planner/component/gate_detections.h"
 #include "components/uav_planner/component/uav_messages.h"
 #include "components/uav_planner/config/uav_planner_config.h"
 #include "components/uav_planner/lintel_memory.h"
@@ -117,6 +118,7 @@ class FlispUavPlannerComponent : public core::Component {
                      }) {
     path_out_ = declare_output<msg::Path>("path", kPathQoS);
     status_out_ = declare_output<msg::PlannerStatus>("status", kStatusQoS);
+    detections_out_ = declare_output<msg::Detections>("detections", kStatusQoS);
     // The cloud history is kCloudQoS.depth clouds (3 MB each across processes).
     sync_ = declare_synchronized_inputs<msg::Path, msg::PointCloud>(
         "ugv_path", "cloud", params_.stamp_tolerance_s,
@@ -240,6 +242,7 @@ class FlispUavPlannerComponent : public core::Component {
     }
     path_out_.publish(make_uav_path(plan, header, up));
     status_out_.publish(make_uav_status(header, state, reason, seconds_since(started), plan.timings));
+    detections_out_.publish(make_gate_detections(plan, header));
     note_state(state, plan.reason);
   }
 
@@ -315,6 +318,7 @@ class FlispUavPlannerComponent : public core::Component {
   std::optional<LintelMemory> memory_;  ///< with lintel_memory.enabled
   core::Output<msg::Path> path_out_;
   core::Output<msg::PlannerStatus> status_out_;
+  core::Output<msg::Detections> detections_out_;
   CentrelineWait<Pair> centrelines_;
   std::shared_ptr<core::NearestStampSync<msg::Path, msg::PointCloud>> sync_;
   std::optional<msg::PlannerState> state_;

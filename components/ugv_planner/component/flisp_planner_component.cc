@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>
 
 #include "components/ugv_planner/component/cloud_adapter.h"
+#include "components/ugv_planner/component/detection_messages.h"
 #include "components/ugv_planner/component/plan_messages.h"
 #include "components/ugv_planner/config/ugv_planner_config.h"
 #include "components/ugv_planner/gravity_filter.h"
@@ -116,6 +117,7 @@ class FlispPlannerComponent : public core::Component {
     path_out_ = declare_output<msg::Path>("path", kPathQoS);
     centreline_out_ = declare_output<msg::Path>("centreline", kPathQoS);
     status_out_ = declare_output<msg::PlannerStatus>("status", kStatusQoS);
+    detections_out_ = declare_output<msg::Detections>("detections", kStatusQoS);
     // The pairing of declare_synchronized_inputs, with each IMU sample's specific
     // force replaced by the gravity filter's before it is paired.
     sync_ = std::make_shared<core::NearestStampSync<msg::PointCloud, msg::Imu>>(
@@ -193,6 +195,7 @@ class FlispPlannerComponent : public core::Component {
     path_out_.publish(make_path(plan, header, specific_force));
     centreline_out_.publish(make_centreline(plan, header, specific_force));
     status_out_.publish(make_status(header, state, plan.reason, seconds_since(started), timings));
+    detections_out_.publish(make_ugv_detections(plan, header, specific_force, params_.planner.obstacles));
     note_state(state, plan.reason);
   }
 
@@ -312,6 +315,7 @@ class FlispPlannerComponent : public core::Component {
   core::Output<msg::Path> path_out_;
   core::Output<msg::Path> centreline_out_;
   core::Output<msg::PlannerStatus> status_out_;
+  core::Output<msg::Detections> detections_out_;
   std::shared_ptr<core::NearestStampSync<msg::PointCloud, msg::Imu>> sync_;
   core::MessagePtr<msg::Imu> last_imu_;  // filtered: specific force = gravity estimate
   core::TimeNs last_imu_arrival_ns_ = 0;  // clock time it arrived

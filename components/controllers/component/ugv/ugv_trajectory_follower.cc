@@ -13,6 +13,7 @@
 
 #include "components/controllers/component/follower_messages.h"
 #include "components/controllers/hold_decision.h"
+#include "components/controllers/operator_pause.h"
 #include "components/controllers/ugv_pd_controller.h"
 #include "components/controllers/ugv_stop_ramp.h"
 #include "components/trajectory/cruise_trajectory.h"
@@ -22,6 +23,7 @@
 #include "core/component_registry.h"
 #include "core/stamped_history.h"
 #include "flisp/msg/geometry.h"
+#include "flisp/msg/operator.h"
 #include "flisp/msg/path.h"
 #include "flisp/msg/velocity.h"
 
@@ -44,6 +46,7 @@ struct UgvFollowerParams {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   std::string lidar_frame = "os_lidar";
+  OperatorPauseParams operator_pause;
 
   void declare(core::ParameterDeclaration& d) {
     d.field("rate_hz", rate_hz, "cmd_vel rate [Hz]").range(20.0, 500.0);
@@ -88,6 +91,10 @@ struct UgvFollowerParams {
     d.field("frames.odom", odom_frame, "odometry frame").non_empty();
     d.field("frames.base", base_frame, "vehicle body frame of cmd_vel").non_empty();
     d.field("frames.lidar", lidar_frame, "frame of the paths (also accepted: frames.odom)").non_empty();
+    d.field("operator.vehicle", operator_pause.vehicle,
+            "OperatorCommands for this target (or for \"\": every receiver) pause and resume it").non_empty();
+    d.field("operator.max_command_age_s", operator_pause.max_command_age_s,
+            "older OperatorCommands are ignored [s]").range(0.1, 3600.0);
   }
   std::string validate() const { return ""; }
 };
@@ -96,6 +103,9 @@ class UgvTrajectoryFollower : public core::Component {
  public:
   static constexpr core::QoS kPathQoS{core::Reliability::kReliable, core::Durability::kVolatile, 1,
                                       core::WhenBusy::kKeepLatest};
+  // Every command counts (a pause right before a resume): queued.
+  static constexpr core::QoS kOperatorQoS{core::Reliability::kReliable, core::Durability::kVolatile, 10,
+                                          core::WhenBusy::kQueue};
 
   explicit UgvTrajectoryFollower(core::ComponentContext& context)
       : Component(context),
@@ -107,6 +117,9 @@ class UgvTrajectoryFollower : public core::Component {
         "odometry", [this](const core::MessagePtr<msg::Odometry>& m) { on_odometry(m); },
         kSecondaryQoS);
     declare_input<msg::Path>("path", [this](const core::MessagePtr<msg::Path>& m) { on_path(*m); }, kPathQoS);
+    declare_input<msg::OperatorCommand>(
+        "operator_command", [this](const core::MessagePtr<msg::OperatorCommand>& m) { on_operator(*m); },
+        kOperatorQoS);
     declare_timer("control", 1.0 / params_.rate_hz, [this] { control(); });
     declare_timer("publish_trajectory", params_.trajectory_period_s, [this] { publish_trajectory(); });
   }
@@ -191,7 +204,9 @@ class UgvTrajectoryFollower : public core::Component {
     inputs.path_problem = problem_;
     if (latest_) inputs.state_age_s = age_s(core::stamp_of(*latest_));
     inputs.have_trajectory = trajectory_ != nullptr;
-    const std::string reason = hold_reason(inputs, {params_.path_timeout_s, params_.odometry_timeout_s});
+    std::string reason = hold_reason(inputs, {params_.path_timeout_s, params_.odometry_timeout_s});
+    // The operator's pause is one more reason to stop, braked like the others.
+    if (reason.empty() && pause_.paused()) reason = pause_.reason();
     msg::VelocitySetpoint setpoint;
     setpoint.header().frame_id(params_.base_frame);
     const core::TimeNs now = clock().now();
@@ -224,6 +239,16 @@ class UgvTrajectoryFollower : public core::Component {
     cmd_out_.publish(std::move(setpoint));
   }
 
+  // The operator's pause and resume (operator_pause.h).
+  void on_operator(const msg::OperatorCommand& command) {
+    const OperatorOrderKind kind = command.action() == msg::OPERATOR_HOLD     ? OperatorOrderKind::kPause
+                                   : command.action() == msg::OPERATOR_RESUME ? OperatorOrderKind::kResume
+                                                                              : OperatorOrderKind::kOther;
+    const std::string change = pause_.apply(command.target(), kind, command.source(), command.reason(),
+                                            age_s(core::stamp_of(command)));
+    if (!change.empty()) log().info(change);
+  }
+
   void publish_trajectory() {
     if (!trajectory_ || holding_) return;
     trajectory_out_.publish(
@@ -241,6 +266,7 @@ class UgvTrajectoryFollower : public core::Component {
   std::unique_ptr<trajectory::Trajectory> trajectory_;
   core::TimeNs trajectory_start_ = 0;
   bool holding_ = true;
+  OperatorPause pause_{params_.operator_pause};
   std::string hold_note_;
   std::string cruise_note_;
 };
