@@ -9,7 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "components/gimbal_tracker/aruco_dictionaries.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 
 namespace flisp::tracker {
 namespace {
@@ -40,12 +40,12 @@ struct MarkerDetector::Impl {
   cv::Mat distortion;
 
   Impl(const MarkerDetectorParams& p, const CameraIntrinsics& c) : params(p) {
-    const int size = aruco_dictionary_size(p.dictionary);
+    const int size = flisp::aruco::aruco_dictionary_size(p.dictionary);
     if (p.marker_id < 0 || p.marker_id >= size) {
       throw std::invalid_argument("marker id " + std::to_string(p.marker_id) + " is outside " +
                                   p.dictionary + " (0.." + std::to_string(size - 1) + ")");
     }
-    dictionary = cv::aruco::getPredefinedDictionary(aruco_dictionary_id(p.dictionary));
+    dictionary = cv::aruco::getPredefinedDictionary(flisp::aruco::aruco_dictionary_id(p.dictionary));
     cells = dictionary->markerSize + 2;
     camera_matrix = (cv::Mat_<double>(3, 3) << c.fx, 0, c.cx, 0, c.fy, c.cy, 0, 0, 1);
     distortion = (cv::Mat_<double>(1, 4) << c.k1, c.k2, c.p1, c.p2);

@@ -4,9 +4,9 @@
 # sim/gimbal_rig component around it. docs/components/sim_gimbal.md.
 flisp_library(flisp_sim_gimbal
   SOURCES gimbal_model.cc rig_geometry.cc uav_appearance.cc camera_model.cc
-    camera_renderer.cc marker_dictionary.cc rosette_pattern.cc livox_scan.cc
+    camera_renderer.cc rosette_pattern.cc livox_scan.cc
     line_of_sight.cc
-  LIBS Eigen3::Eigen flisp_sim_raycast)
+  LIBS Eigen3::Eigen flisp_sim_raycast flisp_aruco_markers)
 target_link_libraries(flisp_sim_gimbal PRIVATE opencv_core opencv_imgproc opencv_aruco)
 
 flisp_component(flisp_sim_gimbal_component SOURCES component/gimbal_rig_component.cc

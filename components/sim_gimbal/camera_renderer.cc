@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "components/sim_gimbal/marker_dictionary.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 #include "components/sim_gimbal/seed_mix.h"
 
 namespace flisp::sim {
@@ -39,7 +39,7 @@ struct CameraRenderer::Impl {
   cv::Mat map_x, map_y;  // image pixel -> canvas pixel; empty without distortion
 
   explicit Impl(const RenderParams& p) : params(p) {
-    const int size = aruco_dictionary_size(p.dictionary);
+    const int size = flisp::aruco::aruco_dictionary_size(p.dictionary);
     if (p.marker_id < 0 || p.marker_id >= size) {
       throw std::invalid_argument("marker id " + std::to_string(p.marker_id) + " is outside " +
                                   p.dictionary + " (0.." + std::to_string(size - 1) + ")");
@@ -50,7 +50,7 @@ struct CameraRenderer::Impl {
 
   void make_texture() {
     const cv::Ptr<cv::aruco::Dictionary> dictionary =
-        cv::aruco::getPredefinedDictionary(aruco_dictionary_id(params.dictionary));
+        cv::aruco::getPredefinedDictionary(flisp::aruco::aruco_dictionary_id(params.dictionary));
     const int cells = dictionary->markerSize + 2;  // the code and its black border
     cv::Mat marker;
     cv::aruco::drawMarker(dictionary, params.marker_id, cells * kPixelsPerCell, marker, 1);

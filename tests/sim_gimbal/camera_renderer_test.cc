@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "components/sim_gimbal/camera_renderer.h"
-#include "components/sim_gimbal/marker_dictionary.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 #include "components/sim_gimbal/rig_geometry.h"
 
 namespace flisp::sim {
@@ -45,7 +45,7 @@ std::vector<Detection> detect(const MonoImage& image, const std::string& diction
   cv::Mat mat(static_cast<int>(image.height), static_cast<int>(image.width), CV_8U,
               const_cast<uint8_t*>(image.data.data()));
   const cv::Ptr<cv::aruco::Dictionary> dict =
-      cv::aruco::getPredefinedDictionary(aruco_dictionary_id(dictionary));
+      cv::aruco::getPredefinedDictionary(flisp::aruco::aruco_dictionary_id(dictionary));
   // Default parameters: no corner refinement. (CORNER_REFINE_SUBPIX with its
   // default 5 px window snaps the corners of a small marker to the brighter
   // corners of its plate against the dark tunnel; see docs/components/sim_gimbal.md.)
@@ -234,7 +234,7 @@ TEST_CASE("a marker id outside the dictionary is refused", "[sim_gimbal]") {
   RenderParams params;
   params.marker_id = 50;
   CHECK_THROWS_WITH(CameraRenderer(params), Catch::Contains("DICT_4X4_50 (0..49)"));
-  CHECK(aruco_dictionary_size("DICT_5X5_250") == 250);
+  CHECK(flisp::aruco::aruco_dictionary_size("DICT_5X5_250") == 250);
 }
 
 }  // namespace

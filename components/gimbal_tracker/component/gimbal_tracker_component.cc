@@ -15,7 +15,7 @@
 
 #include <Eigen/Geometry>
 
-#include "components/gimbal_tracker/aruco_dictionaries.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 #include "components/gimbal_tracker/gimbal_tracker.h"
 #include "components/point_cloud_utils/point_cloud_fields.h"
 #include "core/component.h"
@@ -85,7 +85,7 @@ struct GimbalTrackerComponentParams {
     d.field("camera.p2", c.p2, "tangential distortion p2").range(-0.1, 0.1);
 
     d.field("marker.dictionary", t.marker.dictionary, "OpenCV ArUco dictionary of the UAV's marker")
-        .one_of(aruco_dictionary_names());
+        .one_of(flisp::aruco::aruco_dictionary_names());
     d.field("marker.id", t.marker.marker_id, "the UAV's marker id in the dictionary").range(0, 2400);
     d.field("marker.side_m", t.marker.side_m, "side of the marker's black square [m]").range(0.01, 2.0);
     d.field("marker.quiet_zone_cells", t.marker.quiet_zone_cells,
@@ -205,11 +205,11 @@ struct GimbalTrackerComponentParams {
     if (t.track.coast_after_s >= t.track.max_coast_s) {
       return "track.coast_after_s must be below track.max_coast_s";
     }
-    const auto& names = aruco_dictionary_names();
+    const auto& names = flisp::aruco::aruco_dictionary_names();
     if (std::find(names.begin(), names.end(), t.marker.dictionary) == names.end()) {
       return "";  // one_of() has said so
     }
-    const int markers = aruco_dictionary_size(t.marker.dictionary);
+    const int markers = flisp::aruco::aruco_dictionary_size(t.marker.dictionary);
     if (t.marker.marker_id >= markers) {
       return "marker.id " + std::to_string(t.marker.marker_id) + " is outside " +
              t.marker.dictionary + " (0.." + std::to_string(markers - 1) + ")";

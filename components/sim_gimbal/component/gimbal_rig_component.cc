@@ -13,7 +13,7 @@
 #include "components/sim_gimbal/gimbal_model.h"
 #include "components/sim_gimbal/line_of_sight.h"
 #include "components/sim_gimbal/livox_scan.h"
-#include "components/sim_gimbal/marker_dictionary.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 #include "components/sim_gimbal/rig_geometry.h"
 #include "components/sim_raycast/ray_caster.h"
 #include "components/sim_world/config/world_parameter.h"
@@ -105,7 +105,7 @@ struct GimbalRigParams {
         .range(0.0, 100.0);
 
     d.field("marker.dictionary", render.dictionary, "OpenCV ArUco dictionary")
-        .one_of(aruco_dictionary_names());
+        .one_of(flisp::aruco::aruco_dictionary_names());
     d.field("marker.id", render.marker_id, "marker id in the dictionary").range(0, 2400);
     d.field("marker.side_m", render.uav.marker.side_m, "side of the marker's black square [m]")
         .range(0.01, 2.0);
@@ -170,11 +170,11 @@ struct GimbalRigParams {
     if (gimbal.initial_tilt_rad < gimbal.tilt_min_rad || gimbal.initial_tilt_rad > gimbal.tilt_max_rad) {
       return "gimbal.initial_tilt_rad must lie within the tilt end stops";
     }
-    const auto& names = aruco_dictionary_names();
+    const auto& names = flisp::aruco::aruco_dictionary_names();
     if (std::find(names.begin(), names.end(), render.dictionary) == names.end()) {
       return "";  // one_of() has said so
     }
-    const int markers = aruco_dictionary_size(render.dictionary);
+    const int markers = flisp::aruco::aruco_dictionary_size(render.dictionary);
     if (render.marker_id >= markers) {
       return "marker.id " + std::to_string(render.marker_id) + " is outside " +
              render.dictionary + " (0.." + std::to_string(markers - 1) + ")";

@@ -1,11 +1,11 @@
-#include "components/gimbal_tracker/aruco_dictionaries.h"
+#include "components/aruco_markers/aruco_dictionaries.h"
 
 #include <opencv2/aruco.hpp>
 
 #include <stdexcept>
 #include <utility>
 
-namespace flisp::tracker {
+namespace flisp::aruco {
 namespace {
 
 const std::vector<std::pair<std::string, int>>& table() {
@@ -57,4 +57,4 @@ int aruco_dictionary_size(const std::string& name) {
   return cv::aruco::getPredefinedDictionary(aruco_dictionary_id(name))->bytesList.rows;
 }
 
-}  // namespace flisp::tracker
+}  // namespace flisp::aruco
